@@ -1,0 +1,12 @@
+function(gnc_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  gnc_warnings(${name})
+endfunction()
+
+add_executable(bench_ssv_metrics ssv_metrics_bench.cpp)
+target_link_libraries(bench_ssv_metrics PRIVATE gnc_thermal gnc_trajectory benchmark::benchmark)
+gnc_warnings(bench_ssv_metrics)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rendezvous/CMakeLists.txt)
+  add_subdirectory(rendezvous)
+endif()

@@ -1,0 +1,10 @@
+# Shared libraries. Domain libraries (everything but bus/) touch no DDS, no files, no clock.
+add_subdirectory(math)
+add_subdirectory(frames)
+add_subdirectory(ephemeris)
+add_subdirectory(thermal)
+add_subdirectory(trajectory)
+add_subdirectory(config)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rendezvous/CMakeLists.txt)
+  add_subdirectory(rendezvous)
+endif()

@@ -1,0 +1,49 @@
+#include "trajectory/kinematic.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "frames/lvlh.hpp"
+
+namespace gnc::trajectory {
+
+AttitudeProfile lvlh_hold(const math::Quat& q_B_L) {
+  const math::Quat q = q_B_L.normalized();
+  return [q](double) { return RelativeAttitude{q, math::Vec3::Zero()}; };
+}
+
+AttitudeProfile constant_rate_rotation(const math::Quat& q_B_L0, const math::Vec3& axis_B, double rate_rad_per_s,
+                                       double t0_s) {
+  if (!(axis_B.norm() > 0.0)) throw std::invalid_argument("rotation axis must be non-zero");
+  const math::Vec3 w_BL_B = axis_B.normalized() * rate_rad_per_s;
+  const math::Quat q0 = q_B_L0.normalized();
+  return [=](double t) {
+    return RelativeAttitude{math::propagate_constant_rate(q0, w_BL_B, t - t0_s), w_BL_B};
+  };
+}
+
+Trajectory sample_profile(const ephem::EphemerisModel& ephemeris, const AttitudeProfile& profile, double t0_s,
+                          double duration_s, double dt_s) {
+  if (!(duration_s > 0.0) || !(dt_s > 0.0) || !std::isfinite(duration_s) || !std::isfinite(t0_s))
+    throw std::invalid_argument("trajectory duration and step must be positive and finite");
+  const auto steps = static_cast<long long>(std::llround(duration_s / dt_s));
+  Trajectory out;
+  out.reserve(static_cast<std::size_t>(steps + 1));
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = t0_s + std::min(duration_s, static_cast<double>(k) * dt_s);
+    const ephem::EphemerisSnapshot e = ephemeris.at(t);
+    const RelativeAttitude rel = profile(t);
+    TrajectorySample s;
+    s.t_s = t;
+    s.q_B_I = math::canonical(rel.q_B_L * e.q_L_I);
+    s.w_B = rel.w_BL_B + rel.q_B_L * frames::lvlh_rate_L(e.orbit.r_I, e.orbit.v_I);
+    s.r_I = e.orbit.r_I;
+    s.v_I = e.orbit.v_I;
+    s.sun_I = e.sun_I;
+    s.sunlit = e.sunlit;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace gnc::trajectory

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs, only when missing, every Debian 12 package iss-gnc needs to build, test and run.
+# Idempotent: prints nothing and touches nothing when all packages are present.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake g++ make pkg-config ninja-build git
+  # middleware: Fast DDS 2.9, its CDR library, the IDL code generator (pulls a JRE) and the CLI
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # math, optimal control, CLI, JSON
+  libeigen3-dev coinor-libipopt-dev libcli11-dev nlohmann-json3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # tools used by the launcher, tests and docs generation
+  python3 procps psmisc gnuplot-nox openssl
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+if [[ "$(id -u)" != 0 ]]; then
+  echo "install-deps.sh: missing Debian packages: ${missing[*]}" >&2
+  echo "install-deps.sh: run as root (e.g. sudo $0) to install them" >&2
+  exit 1
+fi
+
+echo "install-deps.sh: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >/dev/null
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps.sh: done" >&2

@@ -1,0 +1,156 @@
+// gnc-analyze end to end: the DESIGN §12 contract (JSON keys, CSV header) and bad-input handling
+// (one clear line naming the file/line or option, exit code 2).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+CliRun run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string err_path = (dir / ("gnc_cli_err_" + std::to_string(::getpid()))).string();
+  const std::string cmd = std::string(GNC_ANALYZE) + " " + args + " 2>" + err_path;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  CliRun r{-1, "", ""};
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  std::filesystem::remove(err_path);
+  return r;
+}
+
+nlohmann::json run_json(const std::string& args) {
+  const CliRun r = run(args + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+std::string temp_file(const std::string& name, const std::string& body) {
+  const auto path = std::filesystem::temp_directory_path() / ("gnc_cli_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << body;
+  return path.string();
+}
+
+void expect_rejected(const std::string& args, const std::string& must_contain) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(must_contain), std::string::npos) << args << "\nstderr: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
+}
+
+}  // namespace
+
+TEST(AnalyzeCli, EphemerisContract) {
+  const auto j = run_json("ephemeris --gamma-deg 90 --raan-deg 180");
+  EXPECT_NEAR(j.at("beta_deg").get<double>(), 75.0, 1e-9);
+  EXPECT_NEAR(j.at("beta_star_deg").get<double>(), 69.9, 0.05);
+  EXPECT_EQ(j.at("eclipse_fraction").get<double>(), 0.0);
+  EXPECT_EQ(j.at("sun_eci").size(), 3u);
+  EXPECT_EQ(j.at("orbit_normal_eci").size(), 3u);
+  const auto d = run_json("ephemeris --utc 2026-06-21T08:24:00Z --raan-deg 180");
+  EXPECT_NEAR(d.at("gamma_deg").get<double>(), 90.0, 0.05);
+  EXPECT_NEAR(d.at("beta_deg").get<double>(), 75.0, 0.01);
+}
+
+TEST(AnalyzeCli, BetaYearIsBoundedBySeventyFiveDegreesAndCycles) {
+  // Seed Fig. 2: β swings between about ±75° (ε + i) with a period of about two months (Ω regresses
+  // ~5°/day against the sun's ~1°/day).
+  const std::string csv = temp_file("beta.csv", "");
+  const auto j = run_json("beta-year --start-utc 2026-01-01 --days 365 --raan-deg 0 --csv " + csv);
+  const auto& s = j.at("samples");
+  ASSERT_EQ(s.size(), 366u);
+  int sign_changes = 0;
+  double max_abs = 0.0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double b = s[k].at("beta_deg").get<double>();
+    max_abs = std::max(max_abs, std::abs(b));
+    if (k > 0 && (b > 0) != (s[k - 1].at("beta_deg").get<double>() > 0)) ++sign_changes;
+  }
+  EXPECT_LE(max_abs, 75.0 + 1e-9);
+  EXPECT_GT(max_abs, 65.0);
+  EXPECT_GE(sign_changes, 8);
+  EXPECT_LE(sign_changes, 16);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t_days,utc,gamma_deg,raan_deg,beta_deg,eclipse_fraction");
+  std::filesystem::remove(csv);
+}
+
+TEST(AnalyzeCli, EclipseCurveClosedFormMatchesShadowTest) {
+  const auto j = run_json("eclipse-curve --beta-min 0 --beta-max 80 --step 10");
+  for (const auto& p : j.at("points"))
+    EXPECT_NEAR(p.at("eclipse_fraction").get<double>(), p.at("eclipse_fraction_eq7").get<double>(), 2e-4);
+  EXPECT_NEAR(j.at("points")[0].at("eclipse_fraction").get<double>(), 0.388, 5e-4);
+}
+
+TEST(AnalyzeCli, SsvOfAHoldTrajectory) {
+  const std::string traj = temp_file("hold.csv", "");
+  ASSERT_EQ(run("screen-hold --beta-min 0 --beta-max 0 --duration-min 80 --trajectory-out " + traj).exit_code, 0);
+  const auto j = run_json("ssv --trajectory " + traj);
+  for (const char* key : {"min_forward_avg_rate_deg_per_min", "rate_ssv", "ssv_windows", "max_cone_dwell_min",
+                          "max_cone_dwell_dir_body", "axis_dwell_min", "dwell_ssv", "sunlit_windows"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.at("rate_ssv").get<bool>());
+  EXPECT_FALSE(j.at("dwell_ssv").get<bool>());
+  EXPECT_NEAR(j.at("min_forward_avg_rate_deg_per_min").get<double>(), 3.876, 0.02);
+  for (const char* axis : {"+X", "-X", "+Y", "-Y", "+Z", "-Z"}) EXPECT_TRUE(j.at("axis_dwell_min").contains(axis));
+  std::filesystem::remove(traj);
+}
+
+TEST(AnalyzeCli, ScreenHoldFlagsHighBetaOnly) {
+  const auto j = run_json("screen-hold --beta-min 0 --beta-max 75 --step 15");
+  for (const auto& b : j.at("betas")) {
+    const double beta = b.at("beta_deg").get<double>();
+    // n cos β < 1.67 deg/min above ~64.5°.
+    EXPECT_EQ(b.at("rate_ssv").get<bool>(), beta > 64.5) << beta;
+  }
+}
+
+TEST(AnalyzeCli, BadInputGetsOneClearLineAndExitCode2) {
+  const std::string good_row = "0,1,0,0,0,0,0,0,0,0,0,7e6,0,0,0,7.6e3,0,1,0,0,1\n";
+  const std::string header = "t_s,q_w,q_x,q_y,q_z,w_x,w_y,w_z,tau_x,tau_y,tau_z,r_x,r_y,r_z,v_x,v_y,v_z,sun_x,sun_y,sun_z,sunlit\n";
+  expect_rejected("ssv --trajectory /nonexistent/traj.csv", "/nonexistent/traj.csv: cannot open");
+  const auto bad_header = temp_file("h.csv", "t,q_w\n" + good_row);
+  expect_rejected("ssv --trajectory " + bad_header, bad_header + ":1: wrong header");
+  const auto bad_cell = temp_file("c.csv", header + good_row + "10,1,0,0,0,0,0,0,0,0,0,7e6,0,0,0,7.6e3,0,1,0,oops,1\n");
+  expect_rejected("ssv --trajectory " + bad_cell, bad_cell + ":3: column sun_y: 'oops' is not a number");
+  const auto bad_q = temp_file("q.csv", header + good_row + "10,0.9,0,0,0,0,0,0,0,0,0,7e6,0,0,0,7.6e3,0,1,0,0,1\n");
+  expect_rejected("ssv --trajectory " + bad_q, bad_q + ":3: quaternion");
+  const auto bad_t = temp_file("t.csv", header + good_row + good_row);
+  expect_rejected("ssv --trajectory " + bad_t, bad_t + ":3: t_s");
+  expect_rejected("ephemeris --gamma-deg 1000 --raan-deg 0", "--gamma-deg");
+  expect_rejected("ephemeris --gamma-deg nan --raan-deg 0", "not finite");
+  expect_rejected("ephemeris --gamma-deg 10", "--raan-deg");
+  expect_rejected("ephemeris --utc 2026-02-30 --raan-deg 0", "day out of range");
+  expect_rejected("screen-hold --attitude sideways", "invalid attitude 'sideways'");
+  expect_rejected("--config /nonexistent/iss.json config", "/nonexistent/iss.json: cannot open");
+  const auto bad_cfg = temp_file("cfg.json", "{\"about\": 1}");
+  expect_rejected("--config " + bad_cfg + " config", bad_cfg + ": about: must be a string");
+  for (const auto& f : {bad_header, bad_cell, bad_q, bad_t, bad_cfg}) std::filesystem::remove(f);
+}
+
+TEST(AnalyzeCli, HelpOnEverySubcommand) {
+  for (const char* sub : {"config", "ephemeris", "beta-year", "eclipse-curve", "ssv", "screen-hold"}) {
+    const CliRun r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}

@@ -1,0 +1,2 @@
+gnc_unit_test(ephemeris_tests geometry_test.cpp almanac_test.cpp orbit_test.cpp ephemeris_model_test.cpp)
+target_link_libraries(ephemeris_tests PRIVATE gnc_ephemeris)

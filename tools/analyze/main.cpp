@@ -1,0 +1,51 @@
+// gnc-analyze: offline analyses over the iss-gnc models (DESIGN §12). Exit codes: 0 success, 2 bad input.
+#include <iostream>
+
+#include "cli_error.hpp"
+#include "commands.hpp"
+#include "config/iss_config.hpp"
+#include "trajectory/csv.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gnc::analyze;
+  CLI::App app{"gnc-analyze: offline ISS ephemeris, SSV thermal screening and planning analyses (no DDS)"};
+  app.require_subcommand(1);
+  GlobalOptions global;
+  app.add_option("--config", global.config_path, "Mission parameter file (JSON)")->capture_default_str();
+  app.add_flag("--json", global.json, "Print one JSON object instead of tables");
+  add_config_command(app, global);
+  add_ephemeris_command(app, global);
+  add_beta_year_command(app, global);
+  add_eclipse_curve_command(app, global);
+  add_ssv_command(app, global);
+  add_screen_hold_command(app, global);
+  // Subcommands accept --json too (after the subcommand name), so contracts like `ssv --trajectory F --json` work.
+  for (CLI::App* sub : app.get_subcommands({})) sub->add_flag("--json", global.json, "Print one JSON object instead of tables");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
+    return 2;
+  } catch (const gnc::trajectory::CsvError& e) {
+    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
+    return 2;
+  } catch (const gnc::config::ConfigError& e) {
+    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gnc-analyze: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

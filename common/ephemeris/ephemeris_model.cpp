@@ -37,6 +37,7 @@ EphemerisSnapshot EphemerisModel::at(double t_s) const {
   s.t_s = t_s;
   s.orbit = orbit_.state(t_s);
   s.q_L_I = frames::q_L_I_from_rv(s.orbit.r_I, s.orbit.v_I);
+  s.w_LI_I = lvlh_rate_I(t_s);
   s.sun_I = sun_.sun_unit_I(t_s);
   s.beta_rad = beta_angle_rad(s.sun_I, orbit_.orbit_normal_I(t_s));
   s.gamma_rad = sun_.gamma_rad(t_s);
@@ -44,6 +45,10 @@ EphemerisSnapshot EphemerisModel::at(double t_s) const {
   s.sunlit = !in_shadow(s.orbit.r_I, s.sun_I, orbit_.params().earth.radius_m);
   s.orbit_angle_from_noon_rad = math::wrap_two_pi(noon_phase_error_rad(t_s));
   return s;
+}
+
+Vec3 EphemerisModel::lvlh_rate_I(double t_s) const {
+  return orbit_.mean_motion_rad_per_s() * orbit_.orbit_normal_I(t_s) + orbit_.raan_rate_rad_per_s() * Vec3::UnitZ();
 }
 
 double EphemerisModel::noon_phase_error_rad(double t_s) const {

@@ -20,6 +20,7 @@ struct EphemerisSnapshot {
   double t_s = 0.0;
   OrbitState orbit;
   math::Quat q_L_I;
+  Vec3 w_LI_I;  // angular velocity of LVLH w.r.t. ECI, ECI components (orbit rate + nodal regression)
   Vec3 sun_I;  // unit
   double beta_rad = 0.0;
   double gamma_rad = 0.0;
@@ -40,6 +41,9 @@ class EphemerisModel {
   const SunModel& sun() const { return sun_; }
 
   EphemerisSnapshot at(double t_s) const;
+  // LVLH angular velocity w.r.t. ECI (ECI components): n n̂ + Ω̇ ẑ — the orbit turns at n about its normal
+  // while the node regresses about the pole.
+  Vec3 lvlh_rate_I(double t_s) const;
   bool sunlit(double t_s) const;
   double beta_rad(double t_s) const;
   double beta_star_rad() const;

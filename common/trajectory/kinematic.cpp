@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "frames/lvlh.hpp"
 
 namespace gnc::trajectory {
 
@@ -36,7 +35,7 @@ Trajectory sample_profile(const ephem::EphemerisModel& ephemeris, const Attitude
     TrajectorySample s;
     s.t_s = t;
     s.q_B_I = math::canonical(rel.q_B_L * e.q_L_I);
-    s.w_B = rel.w_BL_B + rel.q_B_L * frames::lvlh_rate_L(e.orbit.r_I, e.orbit.v_I);
+    s.w_B = rel.w_BL_B + s.q_B_I * e.w_LI_I;
     s.r_I = e.orbit.r_I;
     s.v_I = e.orbit.v_I;
     s.sun_I = e.sun_I;

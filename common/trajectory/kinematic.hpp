@@ -22,7 +22,8 @@ AttitudeProfile lvlh_hold(const math::Quat& q_B_L);
 AttitudeProfile constant_rate_rotation(const math::Quat& q_B_L0, const math::Vec3& axis_B, double rate_rad_per_s,
                                        double t0_s);
 
-// Samples [t0, t0 + duration] every dt (the end included). w_B = w_BL_B + R_B_L ω_L/I.
+// Samples [t0, t0 + duration] every dt (the end included). w_B = w_BL_B + R_B_I ω_L/I (ω_L/I including the
+// nodal regression).
 // Throws std::invalid_argument for a non-positive duration or step.
 Trajectory sample_profile(const ephem::EphemerisModel& ephemeris, const AttitudeProfile& profile, double t0_s,
                           double duration_s, double dt_s);

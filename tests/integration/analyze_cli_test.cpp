@@ -131,7 +131,7 @@ TEST(AnalyzeCli, BadInputGetsOneClearLineAndExitCode2) {
   const auto bad_header = temp_file("h.csv", "t,q_w\n" + good_row);
   expect_rejected("ssv --trajectory " + bad_header, bad_header + ":1: wrong header");
   const auto bad_cell = temp_file("c.csv", header + good_row + "10,1,0,0,0,0,0,0,0,0,0,7e6,0,0,0,7.6e3,0,1,0,oops,1\n");
-  expect_rejected("ssv --trajectory " + bad_cell, bad_cell + ":3: column sun_y: 'oops' is not a number");
+  expect_rejected("ssv --trajectory " + bad_cell, bad_cell + ":3: column sun_z: 'oops' is not a number");
   const auto bad_q = temp_file("q.csv", header + good_row + "10,0.9,0,0,0,0,0,0,0,0,0,7e6,0,0,0,7.6e3,0,1,0,0,1\n");
   expect_rejected("ssv --trajectory " + bad_q, bad_q + ":3: quaternion");
   const auto bad_t = temp_file("t.csv", header + good_row + good_row);

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "gnc-analyze: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const InputError& e) {
     std::cerr << "gnc-analyze: error: " << e.what() << '\n';

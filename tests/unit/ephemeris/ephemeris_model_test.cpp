@@ -75,7 +75,9 @@ TEST(EphemerisModel, DatedScenarioFollowsAlmanacAndRegression) {
   const ephem::EphemerisModel m(ephem::CircularOrbit(p), ephem::SunModel::from_epoch(jd0));
   const double day = 86400.0;
   EXPECT_NEAR(math::rad_to_deg(m.at(0.0).gamma_rad), 90.0, 0.05);
-  EXPECT_NEAR(math::rad_to_deg(m.at(10 * day).gamma_rad - m.at(0.0).gamma_rad), 10 * 0.9856, 0.1);
+  // Near aphelion (early July) the sun's longitude moves slowest: n (1 + e)^-2 √(1 − e²) ≈ 0.9856 (1 − 2e)
+  // deg/day with e = 0.0167, i.e. ≈ 0.953 deg/day.
+  EXPECT_NEAR(math::rad_to_deg(m.at(10 * day).gamma_rad - m.at(0.0).gamma_rad) / 10.0, 0.9856 * (1 - 2 * 0.0167), 0.003);
   EXPECT_NEAR(math::rad_to_deg(m.at(day).raan_rad - m.at(0.0).raan_rad), math::rad_to_deg(m.orbit().raan_rate_rad_per_s()) * day, 1e-9);
   // The orbit noon found by the model is where r̂·ŝ peaks.
   const double noon = m.orbit_noon_at_or_before(3 * day);

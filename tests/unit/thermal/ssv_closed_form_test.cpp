@@ -35,10 +35,17 @@ double n_deg_per_min() {
 TEST(SsvClosedForm, LvlhHoldSunRateIsNCosBeta) {
   for (double beta : {0.0, 30.0, -45.0, 60.0, 70.0}) {
     const auto samples = hold_samples(beta, 90.0, 5.0);
+    // The sun turns at n about the orbit normal, on a cone of half-angle α = 90° − β about −y_L: its rate
+    // along that circle is n cos β. Per 5-s step the sampled angle is the chord of the circle,
+    // cos θ = cos²α + sin²α cos(nΔt), which differs from the arc by ~1e-6 relative at high β.
     const double expected = n_deg_per_min() * std::cos(deg_to_rad(beta));
+    const double alpha = deg_to_rad(90.0 - beta), phi = deg_to_rad(n_deg_per_min() / 60.0 * 5.0);
+    const double chord_rate =
+        math::rad_to_deg(std::acos(std::cos(alpha) * std::cos(alpha) + std::sin(alpha) * std::sin(alpha) * std::cos(phi))) / (5.0 / 60.0);
+    EXPECT_NEAR(chord_rate, expected, 2e-5 * expected);
     for (std::size_t k = 0; k + 1 < samples.size(); ++k)
-      EXPECT_NEAR(thermal::sun_rate_deg_per_min(samples[k], samples[k + 1]), expected, 1e-6 * expected);
-    for (const auto& w : thermal::forward_average_windows(samples)) EXPECT_NEAR(w.avg_rate_deg_per_min, expected, 1e-6 * expected);
+      EXPECT_NEAR(thermal::sun_rate_deg_per_min(samples[k], samples[k + 1]), chord_rate, 1e-9 * expected);
+    for (const auto& w : thermal::forward_average_windows(samples)) EXPECT_NEAR(w.avg_rate_deg_per_min, chord_rate, 1e-9 * expected);
   }
   // 3.87 deg/min at β = 0 for a 93-min orbit (DESIGN §6 item 5).
   EXPECT_NEAR(n_deg_per_min(), 3.876, 0.002);
@@ -79,9 +86,9 @@ TEST(SsvClosedForm, FrozenSunPitchRaisesBothFlags) {
   // Sunlit from noon until eclipse entry (half the sunlit arc: (1 − f_E)/2 of the period).
   const double sunlit_min = 0.5 * (1.0 - ephem::eclipse_fraction(0.0, m.beta_star_rad())) * m.orbit().period_s() / 60.0;
   EXPECT_NEAR(report.max_cone_dwell_min, sunlit_min, 5.0 / 60.0 + 1e-9);
-  // The sun sits at body +X (the noon direction), so +X carries the dwell.
-  EXPECT_GT(report.max_cone_dwell_dir_B.x(), std::cos(deg_to_rad(16.7)));
-  EXPECT_NEAR(report.axis_dwell_min[0], sunlit_min, 5.0 / 60.0 + 1e-9);
+  // At orbit noon the sun is overhead: along −z_L (nadir is +z_L), i.e. body −Z, and it stays there.
+  EXPECT_LT(report.max_cone_dwell_dir_B.z(), -std::cos(deg_to_rad(16.7)));
+  EXPECT_NEAR(report.axis_dwell_min[5], sunlit_min, 5.0 / 60.0 + 1e-9);
 }
 
 TEST(SsvClosedForm, WindowsAreDefinedOnlyWhenFullySunlit) {

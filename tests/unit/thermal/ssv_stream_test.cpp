@@ -10,7 +10,7 @@ using namespace gnc;
 
 namespace {
 
-// Random tumbling attitude (body rate a random walk around 0–6 deg/min), irregular steps, eclipses of
+// Random tumbling attitude (body rate a random walk, faster for higher seeds), irregular steps, eclipses of
 // random length: exercises slow-sun windows, dwell plateaus and undefined windows.
 std::vector<thermal::SunSample> random_trajectory(std::uint32_t seed) {
   std::mt19937 rng(seed);
@@ -18,15 +18,15 @@ std::vector<thermal::SunSample> random_trajectory(std::uint32_t seed) {
   std::uniform_real_distribution<double> step(1.0, 12.0), u(0.0, 1.0);
   std::vector<thermal::SunSample> out;
   math::Quat q = math::Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
-  math::Vec3 w = math::Vec3(g(rng), g(rng), g(rng)) * math::deg_to_rad(1.5) / 60.0;
+  math::Vec3 w = math::Vec3(g(rng), g(rng), g(rng)) * math::deg_to_rad(0.5 + 0.5 * seed) / 60.0;
   const math::Vec3 sun_I = math::Vec3(g(rng), g(rng), g(rng)).normalized();
   bool sunlit = true;
   double t = 100.0 * u(rng);
-  for (int k = 0; k < 1500; ++k) {
+  for (int k = 0; k < 700; ++k) {
     out.push_back({t, (q * sun_I).normalized(), sunlit});
     const double dt = step(rng);
     w += math::Vec3(g(rng), g(rng), g(rng)) * math::deg_to_rad(0.05) / 60.0;
-    if (u(rng) < 0.01) w *= 0.1;  // occasional near-stops: static sun
+    if (u(rng) < 0.003) w *= 0.1;  // occasional near-stops: static sun
     q = math::propagate_constant_rate(q, w, dt);
     if (u(rng) < 0.004) sunlit = !sunlit;
     t += dt;

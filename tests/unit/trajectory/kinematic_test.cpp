@@ -16,9 +16,11 @@ TEST(Kinematic, HoldTracksLvlhAndBodyRateIsOrbitRate) {
   for (const auto& s : traj) {
     const auto q_L_I = frames::q_L_I_from_rv(s.r_I, s.v_I);
     EXPECT_LT(math::attitude_error_rad(s.q_B_I, q_B_L * q_L_I), 1e-12);
-    // −XVV: body y = −y_L, so the orbit-rate vector −n ŷ_L reads +n along body y.
-    EXPECT_NEAR(s.w_B.y(), n, 1e-9);
-    EXPECT_NEAR(s.w_B.x(), 0.0, 1e-9);
+    // −XVV: body y = −y_L, so the orbit-rate vector −n ŷ_L reads +n along body y; the nodal regression
+    // adds at most |Ω̇| (~1e-6 rad/s) in any axis.
+    const double raan_rate = std::abs(m.orbit().raan_rate_rad_per_s());
+    EXPECT_NEAR(s.w_B.y(), n, raan_rate);
+    EXPECT_NEAR(s.w_B.x(), 0.0, raan_rate);
   }
   // The body rate agrees with the attitude's finite difference (independent of the analytic rate).
   for (std::size_t k = 1; k + 1 < traj.size(); ++k) {

@@ -5,6 +5,12 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(GNC_IDL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/gnc_common.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_ephemeris.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_attitude.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_thermal.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_ground.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_plan.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_health.idl
 )
 
 set(GNC_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,0 +1,47 @@
+#include "bus/bus.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace gnc::bus {
+
+std::string default_profiles_path() {
+  if (const char* env = std::getenv("GNC_DDS_PROFILES"); env && *env) return env;
+  return GNC_DEFAULT_DDS_PROFILES;
+}
+
+Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id) {
+  // Fast DDS misbehaves on high domain ids (ports collide with the ephemeral range): DESIGN notes.
+  if (options.domain_id < 0 || options.domain_id > 200)
+    throw BusError("domain id " + std::to_string(options.domain_id) + " out of range [0, 200]");
+  const std::string path = options.profiles_path.empty() ? default_profiles_path() : options.profiles_path;
+  if (!std::ifstream(path)) throw BusError(path + ": cannot open DDS profiles file");
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(path) != ReturnCode::RETCODE_OK)
+    throw BusError(path + ": cannot load DDS profiles (XML error)");
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("gnc_participant", qos) != ReturnCode::RETCODE_OK)
+    throw BusError(path + ": no participant profile 'gnc_participant'");
+  if (!options.participant_name.empty()) qos.name(options.participant_name);
+  participant_ = factory->create_participant(options.domain_id, qos);
+  if (!participant_) throw BusError("cannot create DDS participant on domain " + std::to_string(options.domain_id));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw BusError("cannot create DDS publisher/subscriber");
+  }
+}
+
+Bus::~Bus() {
+  // Deleting the participant releases its shared-memory segments (no /dev/shm leak).
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+}  // namespace gnc::bus

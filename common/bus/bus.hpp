@@ -1,0 +1,198 @@
+#pragma once
+// One DomainParticipant per process, created from the named profile in deploy/dds/profiles.xml, with typed
+// writers and readers whose QoS come from the per-topic profiles (set on both sides).
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastrtps/types/TypesBase.h>
+
+#include "bus/topics.hpp"
+
+namespace gnc::bus {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+struct BusError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct BusOptions {
+  int domain_id = 0;
+  std::string profiles_path;     // empty: $GNC_DDS_PROFILES or the repository's deploy/dds/profiles.xml
+  std::string participant_name;  // shows in discovery tools
+};
+
+std::string default_profiles_path();
+
+class Bus {
+ public:
+  // Throws BusError when the profiles file cannot be loaded or the participant cannot be created.
+  explicit Bus(const BusOptions& options);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  int domain_id() const { return domain_id_; }
+  fdds::DomainParticipant* participant() { return participant_; }
+  fdds::Publisher* publisher() { return publisher_; }
+  fdds::Subscriber* subscriber() { return subscriber_; }
+
+  // The topic of `spec`, its type registered on first use.
+  template <typename PubSubType>
+  fdds::Topic* topic(const TopicSpec& spec) {
+    std::lock_guard lock(mutex_);
+    const std::string name(spec.name);
+    if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+    fdds::TypeSupport type(new PubSubType());
+    if (type.register_type(participant_) != ReturnOk()) throw BusError("cannot register type for " + name);
+    fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!t) throw BusError("cannot create topic " + name);
+    topics_.emplace(name, t);
+    return t;
+  }
+
+ private:
+  static ReturnCode ReturnOk() { return ReturnCode::RETCODE_OK; }
+  int domain_id_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, fdds::Topic*> topics_;
+};
+
+// Typed writer with its topic's writer profile; counts matches and samples.
+template <typename T, typename PubSubType>
+class Writer : private fdds::DataWriterListener {
+ public:
+  Writer(Bus& bus, const TopicSpec& spec) : bus_(bus), name_(spec.name) {
+    writer_ = bus.publisher()->create_datawriter_with_profile(bus.topic<PubSubType>(spec), "w." + std::string(spec.profile), this,
+                                                              fdds::StatusMask::publication_matched());
+    if (!writer_) throw BusError("cannot create writer for " + name_ + " (profile w." + std::string(spec.profile) + ")");
+  }
+  ~Writer() override { bus_.publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  bool write(const T& sample) {
+    T copy = sample;
+    const bool ok = writer_->write(&copy);
+    ok ? ++written_ : ++failed_;
+    return ok;
+  }
+  int matched() const { return matched_.load(); }
+  // Waits until at least `count` readers matched (discovery is not instant: DESIGN notes).
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched_.load() < count) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  std::uint64_t written() const { return written_; }
+  std::uint64_t failed() const { return failed_; }
+  const std::string& topic_name() const { return name_; }
+
+ private:
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override {
+    matched_.store(info.current_count);
+  }
+  Bus& bus_;
+  std::string name_;
+  fdds::DataWriter* writer_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::uint64_t written_ = 0, failed_ = 0;
+};
+
+// Liveliness of the writers a reader is matched with (DESIGN §2: the ground sees a dead service in ~1 s).
+struct LivelinessChange {
+  int alive_count;
+  int not_alive_count;
+  int alive_count_change;
+  std::string last_writer;  // key of the writer whose liveliness changed (matches handle_key of SampleInfo)
+};
+
+// A printable key of a writer's instance handle, to relate liveliness changes to samples.
+inline std::string handle_key(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  std::string key;
+  for (int i = 0; i < 16; ++i) key += std::to_string(static_cast<int>(h.value[i])) + ".";
+  return key;
+}
+
+// Typed reader with its topic's reader profile. Callbacks run on a DDS thread: hand work to the service's
+// own thread (EventQueue) rather than computing in them.
+template <typename T, typename PubSubType>
+class Reader : private fdds::DataReaderListener {
+ public:
+  using OnSample = std::function<void(const T&, const fdds::SampleInfo&)>;
+  using OnLiveliness = std::function<void(const LivelinessChange&)>;
+
+  Reader(Bus& bus, const TopicSpec& spec, OnSample on_sample, OnLiveliness on_liveliness = {})
+      : bus_(bus), name_(spec.name), on_sample_(std::move(on_sample)), on_liveliness_(std::move(on_liveliness)) {
+    reader_ = bus.subscriber()->create_datareader_with_profile(
+        bus.topic<PubSubType>(spec), "r." + std::string(spec.profile), this,
+        fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
+                                           << fdds::StatusMask::liveliness_changed());
+    if (!reader_) throw BusError("cannot create reader for " + name_ + " (profile r." + std::string(spec.profile) + ")");
+  }
+  ~Reader() override { bus_.subscriber()->delete_datareader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  int matched() const { return matched_.load(); }
+  std::uint64_t received() const { return received_.load(); }
+  bool wait_for_writers(int count, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched_.load() < count) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+ private:
+  void on_data_available(fdds::DataReader* reader) override {
+    T sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++received_;
+      if (on_sample_) on_sample_(sample, info);
+    }
+  }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override {
+    matched_.store(info.current_count);
+  }
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
+    if (on_liveliness_)
+      on_liveliness_({status.alive_count, status.not_alive_count, status.alive_count_change, handle_key(status.last_publication_handle)});
+  }
+  Bus& bus_;
+  std::string name_;
+  OnSample on_sample_;
+  OnLiveliness on_liveliness_;
+  fdds::DataReader* reader_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::atomic<std::uint64_t> received_{0};
+};
+
+}  // namespace gnc::bus

@@ -1,0 +1,72 @@
+#include "bus/convert.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gnc::bus {
+
+gnc::Vector3 to_wire(const math::Vec3& v) {
+  gnc::Vector3 out;
+  out.x(v.x());
+  out.y(v.y());
+  out.z(v.z());
+  return out;
+}
+
+math::Vec3 from_wire(const gnc::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+gnc::Quaternion to_wire(const math::Quat& q) {
+  const math::Quat c = math::canonical(q);
+  gnc::Quaternion out;
+  out.w(c.w());
+  out.x(c.x());
+  out.y(c.y());
+  out.z(c.z());
+  return out;
+}
+
+math::Quat from_wire(const gnc::Quaternion& q) { return math::Quat(q.w(), q.x(), q.y(), q.z()); }
+
+bool is_valid_unit(const gnc::Quaternion& q, double tolerance) {
+  return math::is_unit_quaternion(q.w(), q.x(), q.y(), q.z(), tolerance);
+}
+
+bool is_finite(const gnc::Vector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+gnc::Header make_header(std::string_view source, std::uint64_t seq, double t_s, std::uint64_t tick) {
+  gnc::Header h;
+  h.source(bounded(source, 32, "header.source"));
+  h.seq(seq);
+  gnc::SimTime stamp;
+  stamp.t_s(t_s);
+  stamp.tick(tick);
+  h.stamp(stamp);
+  return h;
+}
+
+std::string bounded(std::string_view value, std::size_t bound, std::string_view field) {
+  if (value.size() > bound)
+    throw std::length_error(std::string(field) + " is " + std::to_string(value.size()) + " characters, the limit is " +
+                            std::to_string(bound));
+  return std::string(value);
+}
+
+gnc::EphemerisState to_wire(const ephem::EphemerisSnapshot& s, const ephem::OrbitEvents& ev) {
+  gnc::EphemerisState out;
+  out.r_I(to_wire(s.orbit.r_I));
+  out.v_I(to_wire(s.orbit.v_I));
+  out.q_L_I(to_wire(s.q_L_I));
+  out.w_LI_I(to_wire(s.w_LI_I));
+  out.sun_I(to_wire(s.sun_I));
+  out.beta_deg(math::rad_to_deg(s.beta_rad));
+  out.sunlit(s.sunlit);
+  out.orbit_angle_from_noon_deg(math::rad_to_deg(s.orbit_angle_from_noon_rad));
+  out.orbit_noon_t_s(ev.noon_t_s);
+  out.next_orbit_noon_t_s(ev.next_noon_t_s);
+  out.has_eclipse(ev.eclipse_entry_t_s.has_value() && ev.eclipse_exit_t_s.has_value());
+  out.eclipse_entry_t_s(ev.eclipse_entry_t_s.value_or(0.0));
+  out.eclipse_exit_t_s(ev.eclipse_exit_t_s.value_or(0.0));
+  return out;
+}
+
+}  // namespace gnc::bus

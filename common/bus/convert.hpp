@@ -1,0 +1,31 @@
+#pragma once
+// The one place where IDL structs and domain types are converted (DESIGN §2 layout). Bounded IDL strings and
+// sequences are checked here before writing: Fast DDS does not enforce the bounds (DESIGN notes).
+#include <string>
+#include <string_view>
+
+#include "ephemeris/ephemeris_model.hpp"
+#include "gnc_common.h"
+#include "gnc_ephemeris.h"
+#include "math/rotation.hpp"
+
+namespace gnc::bus {
+
+gnc::Vector3 to_wire(const math::Vec3& v);
+math::Vec3 from_wire(const gnc::Vector3& v);
+// Scalar first on the wire, canonical sign (w >= 0).
+gnc::Quaternion to_wire(const math::Quat& q);
+math::Quat from_wire(const gnc::Quaternion& q);
+// True when every component is finite and the norm is 1 within tolerance.
+bool is_valid_unit(const gnc::Quaternion& q, double tolerance = 1e-6);
+bool is_finite(const gnc::Vector3& v);
+
+gnc::Header make_header(std::string_view source, std::uint64_t seq, double t_s, std::uint64_t tick);
+
+// Throws std::length_error naming the field when `value` exceeds the IDL bound.
+std::string bounded(std::string_view value, std::size_t bound, std::string_view field);
+
+// ephemeris/state from the model's snapshot and the current orbit's events.
+gnc::EphemerisState to_wire(const ephem::EphemerisSnapshot& snapshot, const ephem::OrbitEvents& events);
+
+}  // namespace gnc::bus

@@ -1,0 +1,29 @@
+#include "bus/health.hpp"
+
+#include "bus/convert.hpp"
+
+namespace gnc::bus {
+
+HealthReporter::HealthReporter(Bus& bus, std::string service) : writer_(bus, kSystemHealth), service_(std::move(service)) {}
+
+void HealthReporter::update(const std::string& state, double last_tick_t_s, const HealthCounters& c,
+                            const std::string& detail, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_ < std::chrono::seconds(1)) return;
+  last_ = now;
+  gnc::ServiceHealth h;
+  h.service(bounded(service_, 32, "service"));
+  h.header(make_header(service_, ++seq_, last_tick_t_s, c.ticks));
+  h.state(bounded(state, 16, "state"));
+  h.last_tick_t_s(last_tick_t_s);
+  h.ticks(c.ticks);
+  h.samples_in(c.samples_in);
+  h.samples_out(c.samples_out);
+  h.commands_accepted(c.commands_accepted);
+  h.commands_rejected(c.commands_rejected);
+  h.errors(c.errors);
+  h.detail(detail.substr(0, 160));
+  writer_.write(h);
+}
+
+}  // namespace gnc::bus

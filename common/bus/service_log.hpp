@@ -1,0 +1,23 @@
+#pragma once
+// Service logs stamped with simulation time (DESIGN §3): "[t=  1234.5 s] gnc-planner: message".
+#include <string>
+#include <string_view>
+
+namespace gnc::bus {
+
+class ServiceLog {
+ public:
+  explicit ServiceLog(std::string service) : service_(std::move(service)) {}
+  void set_sim_time(double t_s) { t_s_ = t_s; has_time_ = true; }
+  void info(std::string_view message) const;
+  void warn(std::string_view message) const;
+  void error(std::string_view message) const;
+
+ private:
+  void emit(const char* level, std::string_view message) const;
+  std::string service_;
+  double t_s_ = 0.0;
+  bool has_time_ = false;
+};
+
+}  // namespace gnc::bus

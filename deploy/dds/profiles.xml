@@ -1,0 +1,138 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- iss-gnc DDS QoS (DESIGN §2). Every topic has a writer profile "w.<topic>" and a reader profile "r.<topic>";
+     both sides set reliability, durability and history explicitly (Fast DDS defaults differ between them). -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <participant profile_name="gnc_participant">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <!-- a dead process is unmatched within ~3 s instead of the 20-s default -->
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- ephemeris/state: every tick, reliable, volatile -->
+    <data_writer profile_name="w.ephemeris_state">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="r.ephemeris_state">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+
+    <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness -->
+    <data_writer profile_name="w.attitude_command">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="r.attitude_command">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="w.attitude_state">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="r.attitude_state">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+      </qos>
+    </data_reader>
+
+    <!-- thermal/status: every tick, reliable (the lockstep clock waits for it), volatile -->
+    <data_writer profile_name="w.thermal_status">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="r.thermal_status">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+      </qos>
+    </data_reader>
+
+    <!-- thermal/alarm: on change, transient-local, keyed by alarm id, last states per alarm -->
+    <data_writer profile_name="w.thermal_alarm">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="r.thermal_alarm">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+
+    <!-- ground/command: on demand, reliable, volatile (a command is not replayed to a restarted service) -->
+    <data_writer profile_name="w.ground_command">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="r.ground_command">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+
+    <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states -->
+    <data_writer profile_name="w.ground_ack">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="r.ground_ack">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+
+    <!-- plan/maneuver: per plan, transient-local, last 1 -->
+    <data_writer profile_name="w.plan_maneuver">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="r.plan_maneuver">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+
+    <!-- system/health: 1 Hz wall, keyed by service, liveliness lease 1 s so a dead service shows within ~1 s -->
+    <data_writer profile_name="w.system_health">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="r.system_health">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

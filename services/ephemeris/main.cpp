@@ -1,0 +1,42 @@
+// gnc-ephemeris: the simulation clock and orbit/sun ephemeris of the GN&C bus (DESIGN §3, §7).
+#include <iostream>
+
+#include "bus/bus.hpp"
+#include "bus/service_options.hpp"
+#include "bus/shutdown.hpp"
+#include "ephemeris_service.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gnc;
+  CLI::App app{"gnc-ephemeris: clock master publishing ephemeris/state every control tick", "gnc-ephemeris"};
+  bus::ServiceOptions common;
+  bus::add_service_options(app, common);
+  services::EphemerisOptions options;
+  double beta_deg = 0.0;
+  app.add_option("--time-scale", options.time_scale, "0 = lockstep (deterministic), 1 = real time, S = accelerated")
+      ->check(CLI::Range(0.0, 10000.0))->capture_default_str();
+  auto* rate = app.add_option("--rate-hz", options.rate_hz, "Control rate, Hz (default: configuration)")->check(CLI::Range(1.0, 100.0));
+  auto* beta = app.add_option("--beta-deg", beta_deg, "Synthetic geometry at this beta, orbit noon at t = 0 (default: dated scenario)")
+                   ->check(CLI::Range(-90.0, 90.0));
+  app.add_option("--wait-for", options.wait_for_readers, "ephemeris/state readers to wait for before tick 0")
+      ->check(CLI::Range(0, 64))->capture_default_str();
+  app.add_option("--start-timeout-s", options.start_timeout_s, "Start ticking after this long even if readers are missing")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  app.add_option("--lockstep-timeout-s", options.lockstep_timeout_s, "Wall time a lockstep tick waits for a silent peer")
+      ->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  app.add_option("--duration-s", options.duration_s, "Stop ticking after this sim time (0: never)")->check(CLI::Range(0.0, 1e9));
+  int exit_code = 0;
+  if (!bus::parse_service_args(app, argc, argv, exit_code)) return exit_code;
+  try {
+    const auto config = config::load_config(common.config_path);
+    if (!*rate) options.rate_hz = config.control_rate_hz;
+    if (*beta) options.beta_deg = beta_deg;
+    bus::install_shutdown_handlers();
+    bus::Bus bus({common.domain_id, common.profiles_path, "gnc-ephemeris"});
+    services::EphemerisService service(bus, config, options);
+    return service.run();
+  } catch (const std::exception& e) {
+    std::cerr << "gnc-ephemeris: error: " << e.what() << '\n';
+    return 2;
+  }
+}

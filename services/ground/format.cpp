@@ -1,0 +1,177 @@
+#include "format.hpp"
+
+#include <cstdio>
+
+namespace gnc::ground {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+nlohmann::json vec(const gnc::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+std::string stamp(double t_s) { return fmt("[t=%9.1f s]", t_s); }
+
+const char* ack_state_name(gnc::AckState s) {
+  switch (s) {
+    case gnc::ACK_RECEIVED: return "RECEIVED";
+    case gnc::ACK_ACCEPTED: return "ACCEPTED";
+    case gnc::ACK_REJECTED: return "REJECTED";
+    case gnc::ACK_PLANNING: return "PLANNING";
+    case gnc::ACK_PLAN_READY: return "PLAN_READY";
+    case gnc::ACK_EXECUTING: return "EXECUTING";
+    case gnc::ACK_COMPLETED: return "COMPLETED";
+    case gnc::ACK_ABORTED: return "ABORTED";
+    case gnc::ACK_FAILED: return "FAILED";
+  }
+  return "UNKNOWN";
+}
+
+bool is_terminal(gnc::AckState s) {
+  return s == gnc::ACK_REJECTED || s == gnc::ACK_COMPLETED || s == gnc::ACK_ABORTED || s == gnc::ACK_FAILED;
+}
+
+const char* alarm_state_name(gnc::AlarmState s) {
+  switch (s) {
+    case gnc::ALARM_RAISED: return "RAISED";
+    case gnc::ALARM_CLEARED: return "CLEARED";
+    case gnc::ALARM_ACKNOWLEDGED: return "ACKNOWLEDGED";
+  }
+  return "UNKNOWN";
+}
+
+const char* alarm_kind_name(gnc::AlarmKind k) { return k == gnc::ALARM_RATE ? "rate" : "dwell"; }
+
+nlohmann::json to_json(const gnc::CommandAck& a) {
+  return {{"event", "ack"}, {"t_s", a.header().stamp().t_s()}, {"command_id", a.command_id().to_string()},
+          {"state", ack_state_name(a.state())}, {"service", a.header().source().to_string()}, {"reason", a.reason().to_string()}};
+}
+
+nlohmann::json to_json(const gnc::SsvAlarm& a) {
+  return {{"event", "alarm"},
+          {"t_s", a.header().stamp().t_s()},
+          {"alarm_id", a.alarm_id().to_string()},
+          {"kind", alarm_kind_name(a.kind())},
+          {"state", alarm_state_name(a.state())},
+          {"predicted", a.predicted()},
+          {"maneuver_id", a.maneuver_id().to_string()},
+          {"raised_t_s", a.raised_t_s()},
+          {"cleared_t_s", a.cleared_t_s()},
+          {"acknowledged_t_s", a.acknowledged_t_s()},
+          {"window_start_t_s", a.window_start_t_s()},
+          {"window_end_t_s", a.window_end_t_s()},
+          {"value", a.value()},
+          {"threshold", a.threshold()},
+          {"direction_B", vec(a.direction_B())},
+          {"message", a.message().to_string()}};
+}
+
+nlohmann::json to_json(const gnc::ThermalStatus& s) {
+  return {{"event", "thermal"},
+          {"t_s", s.header().stamp().t_s()},
+          {"tick", s.header().stamp().tick()},
+          {"maneuver_id", s.maneuver_id().to_string()},
+          {"sunlit", s.sunlit()},
+          {"sun_rate_deg_per_min", s.sun_rate_deg_per_min()},
+          {"window_defined", s.window_defined()},
+          {"window_avg_rate_deg_per_min", s.window_avg_rate_deg_per_min()},
+          {"max_cone_dwell_min", s.max_cone_dwell_min()},
+          {"rate_ssv", s.rate_ssv()},
+          {"dwell_ssv", s.dwell_ssv()},
+          {"active_alarms", s.active_alarms()}};
+}
+
+nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
+  nlohmann::json j{{"event", "plan"},
+                   {"t_s", p.header().stamp().t_s()},
+                   {"plan_id", p.plan_id().to_string()},
+                   {"algorithm", p.algorithm().to_string()},
+                   {"from", p.from_attitude().to_string()},
+                   {"to", p.to_attitude().to_string()},
+                   {"start_t_s", p.start_t_s()},
+                   {"duration_s", p.duration_s()},
+                   {"predicted_propellant_kg", p.predicted_propellant_kg()},
+                   {"eigenaxis_propellant_kg", p.eigenaxis_propellant_kg()},
+                   {"min_sunlit_avg_rate_deg_per_min", p.min_sunlit_avg_rate_deg_per_min()},
+                   {"rate_ssv", p.rate_ssv()},
+                   {"max_cone_dwell_min", p.max_cone_dwell_min()},
+                   {"dwell_ssv", p.dwell_ssv()},
+                   {"screening", p.screening().to_string()},
+                   {"samples", p.samples().size()}};
+  if (with_samples) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& s : p.samples())
+      rows.push_back({{"t_s", s.t_s()}, {"q_B_I", {s.q_B_I().w(), s.q_B_I().x(), s.q_B_I().y(), s.q_B_I().z()}},
+                      {"w_B", vec(s.w_B())}, {"tau_B", vec(s.tau_B())}, {"sunlit", s.sunlit()}});
+    j["sample_rows"] = rows;
+  }
+  return j;
+}
+
+nlohmann::json to_json(const gnc::ServiceHealth& h) {
+  return {{"event", "health"}, {"t_s", h.last_tick_t_s()}, {"service", h.service().to_string()}, {"state", h.state().to_string()},
+          {"ticks", h.ticks()}, {"commands_accepted", h.commands_accepted()}, {"commands_rejected", h.commands_rejected()},
+          {"errors", h.errors()}, {"detail", h.detail().to_string()}};
+}
+
+nlohmann::json to_json(const gnc::AttitudeState& s) {
+  return {{"event", "attitude"}, {"t_s", s.header().stamp().t_s()}, {"tick", s.header().stamp().tick()},
+          {"yaw_deg", s.yaw_deg()}, {"pitch_deg", s.pitch_deg()}, {"roll_deg", s.roll_deg()},
+          {"propellant_kg", s.propellant_kg()}, {"mode", s.mode().to_string()}, {"command_id", s.command_id().to_string()},
+          {"attitude_error_deg", s.attitude_error_deg()}};
+}
+
+std::string line(const gnc::CommandAck& a) {
+  std::string out = stamp(a.header().stamp().t_s()) + " ACK    " + a.command_id().to_string() + "  " + ack_state_name(a.state()) +
+                    "  (" + a.header().source().to_string() + ")";
+  if (!a.reason().to_string().empty()) out += ": " + a.reason().to_string();
+  return out;
+}
+
+std::string line(const gnc::SsvAlarm& a) {
+  std::string out = stamp(a.header().stamp().t_s()) + (a.predicted() ? " PREDICTED ALARM " : " ALARM  ") + alarm_state_name(a.state()) +
+                    "  " + a.alarm_id().to_string() + "  SSV " + alarm_kind_name(a.kind()) + ": ";
+  if (a.kind() == gnc::ALARM_RATE)
+    out += "20-min sunlit average " + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) + " deg/min (window " +
+           fmt("%.0f", a.window_start_t_s()) + "-" + fmt("%.0f", a.window_end_t_s()) + " s)";
+  else
+    out += "dwell " + fmt("%.1f", a.value()) + " >= " + fmt("%.1f", a.threshold()) + " min in one 16.7 deg cone";
+  return out;
+}
+
+std::string line(const gnc::ThermalStatus& s) {
+  std::string out = stamp(s.header().stamp().t_s()) + " THERM  " + (s.sunlit() ? "sun " : "dark") + "  rate " +
+                    fmt("%5.2f", s.sun_rate_deg_per_min()) + " deg/min  20-min avg ";
+  out += s.window_defined() ? fmt("%5.2f", s.window_avg_rate_deg_per_min()) : std::string("  -- ");
+  out += "  max dwell " + fmt("%5.1f", s.max_cone_dwell_min()) + " min  SSV " + (s.rate_ssv() ? "RATE " : "") +
+         (s.dwell_ssv() ? "DWELL " : "") + (!s.rate_ssv() && !s.dwell_ssv() ? "none" : "") + "  alarms " +
+         std::to_string(s.active_alarms());
+  return out;
+}
+
+std::string line(const gnc::ManeuverPlan& p) {
+  return stamp(p.header().stamp().t_s()) + " PLAN   " + p.plan_id().to_string() + "  " + p.algorithm().to_string() + " " +
+         p.from_attitude().to_string() + " -> " + p.to_attitude().to_string() + "  start " + fmt("%.0f", p.start_t_s()) + " s, " +
+         fmt("%.1f", p.duration_s() / 60.0) + " min, propellant " + fmt("%.2f", p.predicted_propellant_kg()) + " kg; " +
+         p.screening().to_string();
+}
+
+std::string line(const gnc::ServiceHealth& h) {
+  return stamp(h.last_tick_t_s()) + " HEALTH " + h.service().to_string() + "  " + h.state().to_string() + "  ticks " +
+         std::to_string(h.ticks()) + ", accepted " + std::to_string(h.commands_accepted()) + ", rejected " +
+         std::to_string(h.commands_rejected()) + ", errors " + std::to_string(h.errors()) +
+         (h.detail().to_string().empty() ? "" : "  " + h.detail().to_string());
+}
+
+std::string line(const gnc::AttitudeState& s) {
+  return stamp(s.header().stamp().t_s()) + " ATT    ypr " + fmt("%7.2f", s.yaw_deg()) + " " + fmt("%7.2f", s.pitch_deg()) + " " +
+         fmt("%7.2f", s.roll_deg()) + " deg  err " + fmt("%.3f", s.attitude_error_deg()) + " deg  propellant " +
+         fmt("%.3f", s.propellant_kg()) + " kg  " + s.mode().to_string() + " " + s.command_id().to_string();
+}
+
+}  // namespace gnc::ground

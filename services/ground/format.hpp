@@ -1,0 +1,35 @@
+#pragma once
+// One line per event for operators (sim time first), or one JSON object per line (--json).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc_attitude.h"
+#include "gnc_ground.h"
+#include "gnc_health.h"
+#include "gnc_plan.h"
+#include "gnc_thermal.h"
+
+namespace gnc::ground {
+
+const char* ack_state_name(gnc::AckState state);
+const char* alarm_state_name(gnc::AlarmState state);
+const char* alarm_kind_name(gnc::AlarmKind kind);
+bool is_terminal(gnc::AckState state);
+
+nlohmann::json to_json(const gnc::CommandAck& ack);
+nlohmann::json to_json(const gnc::SsvAlarm& alarm);
+nlohmann::json to_json(const gnc::ThermalStatus& status);
+nlohmann::json to_json(const gnc::ManeuverPlan& plan, bool with_samples);
+nlohmann::json to_json(const gnc::ServiceHealth& health);
+nlohmann::json to_json(const gnc::AttitudeState& state);
+
+std::string line(const gnc::CommandAck& ack);
+std::string line(const gnc::SsvAlarm& alarm);
+std::string line(const gnc::ThermalStatus& status);
+std::string line(const gnc::ManeuverPlan& plan);
+std::string line(const gnc::ServiceHealth& health);
+std::string line(const gnc::AttitudeState& state);
+std::string stamp(double t_s);
+
+}  // namespace gnc::ground

@@ -1,0 +1,65 @@
+#include "ground_client.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <sstream>
+
+#include "bus/convert.hpp"
+
+namespace gnc::ground {
+
+std::string GroundClient::new_command_id(const std::string& prefix) {
+  static std::atomic<int> counter{0};
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return prefix + "-" + std::to_string(::getpid()) + "-" + std::to_string(ms % 100000000) + "-" + std::to_string(++counter);
+}
+
+GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handlers_(std::move(handlers)) {
+  command_writer_ = std::make_unique<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(bus_, bus::kGroundCommand);
+  if (handlers_.ack)
+    ack_reader_ = std::make_unique<bus::Reader<gnc::CommandAck, gnc::CommandAckPubSubType>>(
+        bus_, bus::kGroundAck, [this](const gnc::CommandAck& a, const auto&) { events_.post([this, a] { handlers_.ack(a); }); });
+  if (handlers_.alarm)
+    alarm_reader_ = std::make_unique<bus::Reader<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>>(
+        bus_, bus::kThermalAlarm, [this](const gnc::SsvAlarm& a, const auto&) { events_.post([this, a] { handlers_.alarm(a); }); });
+  if (handlers_.status)
+    status_reader_ = std::make_unique<bus::Reader<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>>(
+        bus_, bus::kThermalStatus, [this](const gnc::ThermalStatus& s, const auto&) { events_.post([this, s] { handlers_.status(s); }); });
+  if (handlers_.plan)
+    plan_reader_ = std::make_unique<bus::Reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>>(
+        bus_, bus::kPlanManeuver, [this](const gnc::ManeuverPlan& p, const auto&) { events_.post([this, p] { handlers_.plan(p); }); });
+  if (handlers_.attitude)
+    attitude_reader_ = std::make_unique<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>>(
+        bus_, bus::kAttitudeState, [this](const gnc::AttitudeState& s, const auto&) { events_.post([this, s] { handlers_.attitude(s); }); });
+  if (handlers_.health || handlers_.liveliness)
+    health_reader_ = std::make_unique<bus::Reader<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>>(
+        bus_, bus::kSystemHealth,
+        [this](const gnc::ServiceHealth& h, const bus::fdds::SampleInfo& info) {
+          events_.post([this, h, key = bus::handle_key(info.publication_handle)] {
+            const bool first = writer_service_.emplace(key, h.service().to_string()).second;
+            if (first && handlers_.liveliness) handlers_.liveliness(h.service().to_string(), true);
+            if (handlers_.health) handlers_.health(h);
+          });
+        },
+        [this](const bus::LivelinessChange& c) {
+          events_.post([this, c] {
+            // A writer that lost liveliness: report it by the service name its samples carried.
+            if (c.alive_count_change < 0 && handlers_.liveliness) {
+              const auto it = writer_service_.find(c.last_writer);
+              handlers_.liveliness(it == writer_service_.end() ? std::string("unknown service") : it->second, false);
+              if (it != writer_service_.end()) writer_service_.erase(it);
+            }
+          });
+        });
+}
+
+bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout) {
+  if (!command_writer_->wait_for_readers(1, match_timeout)) return false;
+  // Give the other matched services a moment to finish matching too (discovery is not instant).
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  command.header(bus::make_header("gnc-ground", ++seq_, 0.0, 0));
+  return command_writer_->write(command);
+}
+
+}  // namespace gnc::ground

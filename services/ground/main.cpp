@@ -1,0 +1,290 @@
+// gnc-ground: the operator's tool on the GN&C bus (DESIGN §11, contract). Sends ground/command and follows
+// its ground/ack lifecycle; watches alarms, thermal status, plans and service health.
+// Exit codes: 0 success (COMPLETED, or ACCEPTED without --wait), 1 REJECTED/FAILED/ABORTED, 2 bad usage,
+// 3 timeout or nobody listening.
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <CLI/CLI.hpp>
+
+#include "bus/bus.hpp"
+#include "bus/shutdown.hpp"
+#include "format.hpp"
+#include "ground_client.hpp"
+
+namespace {
+
+using namespace gnc;
+using clock_type = std::chrono::steady_clock;
+
+struct Common {
+  int domain = 0;
+  bool json = false;
+  double timeout_s = 300.0;
+  std::string profiles;
+};
+
+void print(const Common& c, const nlohmann::json& j, const std::string& text) {
+  std::cout << (c.json ? j.dump() : text) << std::endl;
+}
+
+// Sends one command and follows its acks until the first decision (or a terminal state with --wait).
+int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground"});
+  const std::string id = cmd.command_id().to_string();
+  std::optional<int> result;
+  std::set<std::string> seen;
+  std::string last_reason;
+  ground::Handlers h;
+  h.ack = [&](const gnc::CommandAck& a) {
+    if (a.command_id().to_string() != id) return;
+    const std::string key = std::string(ground::ack_state_name(a.state())) + "/" + a.header().source().to_string();
+    if (!seen.insert(key).second) return;
+    print(c, ground::to_json(a), ground::line(a));
+    const auto s = a.state();
+    if (s == gnc::ACK_REJECTED || s == gnc::ACK_FAILED || s == gnc::ACK_ABORTED) {
+      result = 1;
+      last_reason = a.reason().to_string();
+    } else if (s == gnc::ACK_COMPLETED) {
+      result = 0;
+    } else if (!wait && (s == gnc::ACK_ACCEPTED || s == gnc::ACK_PLANNING || s == gnc::ACK_PLAN_READY || s == gnc::ACK_EXECUTING)) {
+      result = 0;
+    }
+  };
+  ground::GroundClient client(bus, h);
+  if (!client.send(cmd, std::chrono::seconds(10))) {
+    std::cerr << "gnc-ground: no service is listening on ground/command (domain " << c.domain << ")\n";
+    return 3;
+  }
+  const auto deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(c.timeout_s));
+  while (!result && !bus::shutdown_requested() && clock_type::now() < deadline) client.pump(std::chrono::milliseconds(50));
+  if (!result) {
+    std::cerr << "gnc-ground: timeout after " << c.timeout_s << " s waiting for " << (wait ? "completion" : "acceptance") << " of " << id << '\n';
+    return 3;
+  }
+  if (*result != 0 && !c.json) std::cerr << "gnc-ground: " << id << " failed: " << last_reason << '\n';
+  return *result;
+}
+
+gnc::GroundCommand base_command(gnc::GroundCommandKind kind, const std::string& id, const std::string& prefix) {
+  gnc::GroundCommand cmd;
+  cmd.kind(kind);
+  const std::string final_id = id.empty() ? ground::GroundClient::new_command_id(prefix) : id;
+  if (final_id.size() > 48) throw std::length_error("command id longer than 48 characters");
+  cmd.command_id(final_id);
+  cmd.duration_min(0.0);
+  cmd.time_scale(0.0);
+  cmd.ack_all(false);
+  return cmd;
+}
+
+void set_text(gnc::GroundCommand& cmd, void (gnc::GroundCommand::*setter)(const eprosima::fastrtps::fixed_string<64>&),
+              const std::string& value, const char* name) {
+  if (value.size() > 64) throw std::length_error(std::string(name) + " longer than 64 characters");
+  (cmd.*setter)(value);
+}
+
+struct WatchOptions {
+  bool alarms = false, status = false, attitude = false, health = false;
+  double duration_s = 0.0;
+  double every_s = 60.0;  // sim seconds between status/attitude lines
+};
+
+int run_watch(const Common& c, const WatchOptions& w) {
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch"});
+  const bool all = !w.alarms && !w.status && !w.attitude && !w.health;
+  std::optional<std::uint64_t> last_status_tick;
+  double next_status_t = -1e300, next_att_t = -1e300;
+  std::map<std::string, std::string> last_alarm_state;
+  ground::Handlers h;
+  h.ack = [&](const gnc::CommandAck& a) { if (all) print(c, ground::to_json(a), ground::line(a)); };
+  h.alarm = [&](const gnc::SsvAlarm& a) {
+    const std::string key = a.alarm_id().to_string();
+    const std::string state = ground::alarm_state_name(a.state());
+    if (last_alarm_state[key] == state) return;
+    last_alarm_state[key] = state;
+    if (all || w.alarms) print(c, ground::to_json(a), ground::line(a));
+  };
+  h.status = [&](const gnc::ThermalStatus& s) {
+    const auto tick = s.header().stamp().tick();
+    if (last_status_tick && tick > *last_status_tick + 1) {
+      const double gap_s = static_cast<double>(tick - *last_status_tick - 1) / 10.0;
+      nlohmann::json j{{"event", "gap"}, {"topic", "thermal/status"}, {"t_s", s.header().stamp().t_s()},
+                       {"missing_ticks", tick - *last_status_tick - 1}};
+      print(c, j, ground::stamp(s.header().stamp().t_s()) + " GAP    thermal/status: " + std::to_string(tick - *last_status_tick - 1) +
+                      " ticks missing (~" + std::to_string(static_cast<int>(gap_s)) + " s at 10 Hz) before this one");
+    }
+    last_status_tick = tick;
+    if ((all || w.status) && s.header().stamp().t_s() >= next_status_t) {
+      next_status_t = s.header().stamp().t_s() + w.every_s;
+      print(c, ground::to_json(s), ground::line(s));
+    }
+  };
+  if (all || w.attitude)
+    h.attitude = [&](const gnc::AttitudeState& s) {
+      if (s.header().stamp().t_s() < next_att_t) return;
+      next_att_t = s.header().stamp().t_s() + w.every_s;
+      print(c, ground::to_json(s), ground::line(s));
+    };
+  h.plan = [&](const gnc::ManeuverPlan& p) { if (all) print(c, ground::to_json(p, false), ground::line(p)); };
+  if (all || w.health) h.health = [&](const gnc::ServiceHealth&) {};
+  h.liveliness = [&](const std::string& service, bool alive) {
+    nlohmann::json j{{"event", "liveliness"}, {"service", service}, {"alive", alive}};
+    print(c, j, std::string("[wall        ] ") + (alive ? "UP     " : "LOST   ") + service + (alive ? " is alive" : " stopped answering (liveliness lost)"));
+  };
+  ground::GroundClient client(bus, h);
+  const auto start = clock_type::now();
+  while (!bus::shutdown_requested()) {
+    client.pump(std::chrono::milliseconds(50));
+    if (w.duration_s > 0 && clock_type::now() - start > std::chrono::duration<double>(w.duration_s)) break;
+  }
+  return 0;
+}
+
+int run_listing(const Common& c, bool plans, double listen_s) {
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground-list"});
+  std::map<std::string, gnc::SsvAlarm> alarms;
+  std::map<std::string, gnc::ManeuverPlan> plan_list;
+  ground::Handlers h;
+  if (plans) h.plan = [&](const gnc::ManeuverPlan& p) { plan_list[p.plan_id().to_string()] = p; };
+  else h.alarm = [&](const gnc::SsvAlarm& a) { alarms[a.alarm_id().to_string()] = a; };
+  ground::GroundClient client(bus, h);
+  const auto until = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(listen_s));
+  while (clock_type::now() < until && !bus::shutdown_requested()) client.pump(std::chrono::milliseconds(50));
+  if (plans) {
+    if (plan_list.empty() && !c.json) std::cout << "no plan published\n";
+    for (const auto& [id, p] : plan_list) print(c, ground::to_json(p, false), ground::line(p));
+  } else {
+    if (alarms.empty() && !c.json) std::cout << "no alarms\n";
+    for (const auto& [id, a] : alarms) print(c, ground::to_json(a), ground::line(a));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gnc-ground: command the GN&C services and watch them (DESIGN §11)", "gnc-ground"};
+  app.require_subcommand(1);
+  Common c;
+  app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200))->capture_default_str();
+  app.add_flag("--json", c.json, "One JSON object per line");
+  app.add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
+  app.add_option("--dds-profiles", c.profiles, "Fast DDS XML profiles");
+  // Accept the common options after the subcommand name as well.
+  const auto add_common = [&](CLI::App* sub) {
+    sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200));
+    sub->add_flag("--json", c.json, "One JSON object per line");
+    sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0));
+  };
+
+  std::string id, to, from, algorithm = "eigenaxis", start = "now", attitude, alarm_id;
+  double duration_min = 93.0, scale = 0.0;
+  bool wait = false, ack_all = false;
+
+  auto* man = app.add_subcommand("maneuver", "Plan and fly a maneuver");
+  add_common(man);
+  man->add_option("--to", to, "Target attitude: +XVV, -XVV or ypr:Y,P,R")->required();
+  man->add_option("--from", from, "Initial attitude (default: the current one)");
+  man->add_option("--algorithm", algorithm, "eigenaxis | opm | tcopm")->capture_default_str();
+  man->add_option("--duration-min", duration_min, "Maneuver duration, minutes")->capture_default_str();
+  man->add_option("--start", start, "now | orbit-noon | t=S (sim seconds)")->capture_default_str();
+  man->add_flag("--wait", wait, "Wait for COMPLETED (exit 0) or REJECTED/FAILED/ABORTED (exit 1)");
+  man->add_option("--id", id, "Command id (default: generated)");
+
+  auto* hold = app.add_subcommand("hold", "Hold an LVLH attitude (default: the current one)");
+  add_common(hold);
+  hold->add_option("--attitude", attitude, "+XVV, -XVV or ypr:Y,P,R");
+  hold->add_flag("--wait", wait, "Wait for COMPLETED");
+  hold->add_option("--id", id, "Command id");
+
+  auto* abort = app.add_subcommand("abort", "Abort the maneuver in progress (the planner holds the current attitude)");
+  add_common(abort);
+  abort->add_flag("--wait", wait, "Wait for COMPLETED");
+  abort->add_option("--id", id, "Command id");
+
+  auto* ack = app.add_subcommand("ack", "Acknowledge an SSV alarm");
+  add_common(ack);
+  ack->add_option("alarm_id", alarm_id, "Alarm id (see `alarms`)");
+  ack->add_flag("--all", ack_all, "Acknowledge every alarm");
+  ack->add_option("--id", id, "Command id");
+
+  auto* ts = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
+  add_common(ts);
+  ts->add_option("scale", scale, "0 = lockstep, 1 = real time, S = accelerated")->required();
+  ts->add_option("--id", id, "Command id");
+
+  WatchOptions w;
+  auto* watch = app.add_subcommand("watch", "Live events: acks, alarms, plans, status, service liveliness");
+  add_common(watch);
+  watch->add_flag("--alarms", w.alarms, "Only alarms (and liveliness)");
+  watch->add_flag("--status", w.status, "Thermal status lines (every --every-s of sim time)");
+  watch->add_flag("--attitude", w.attitude, "Attitude lines (every --every-s of sim time)");
+  watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines")->check(CLI::Range(0.0, 1e6))->capture_default_str();
+  watch->add_option("--duration-s", w.duration_s, "Stop after this many wall seconds (0: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
+
+  double listen_s = 2.0;
+  auto* plans = app.add_subcommand("plans", "List the published plan (durable topic)");
+  add_common(plans);
+  plans->add_option("--listen-s", listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
+  auto* alarms = app.add_subcommand("alarms", "List known SSV alarms and their states (durable topic)");
+  add_common(alarms);
+  alarms->add_option("--listen-s", listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "gnc-ground: error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  bus::install_shutdown_handlers();
+  try {
+    if (*man) {
+      auto cmd = base_command(gnc::GROUND_MANEUVER, id, "man");
+      set_text(cmd, &gnc::GroundCommand::to_attitude, to, "--to");
+      set_text(cmd, &gnc::GroundCommand::from_attitude, from, "--from");
+      if (algorithm.size() > 16) throw std::length_error("--algorithm longer than 16 characters");
+      cmd.algorithm(algorithm);
+      if (start.size() > 32) throw std::length_error("--start longer than 32 characters");
+      cmd.start(start);
+      cmd.duration_min(duration_min);  // validated by the planner, which answers REJECTED with the reason
+      return run_command(c, cmd, wait);
+    }
+    if (*hold) {
+      auto cmd = base_command(gnc::GROUND_HOLD, id, "hold");
+      set_text(cmd, &gnc::GroundCommand::to_attitude, attitude, "--attitude");
+      return run_command(c, cmd, wait);
+    }
+    if (*abort) return run_command(c, base_command(gnc::GROUND_ABORT, id, "abort"), wait);
+    if (*ack) {
+      if (alarm_id.empty() == !ack_all) {
+        std::cerr << "gnc-ground: error: give an ALARM_ID or --all\n";
+        return 2;
+      }
+      auto cmd = base_command(gnc::GROUND_ACK_ALARM, id, "ack");
+      set_text(cmd, &gnc::GroundCommand::alarm_id, alarm_id, "ALARM_ID");
+      cmd.ack_all(ack_all);
+      return run_command(c, cmd, true);
+    }
+    if (*ts) {
+      auto cmd = base_command(gnc::GROUND_SET_TIME_SCALE, id, "ts");
+      cmd.time_scale(scale);
+      return run_command(c, cmd, true);
+    }
+    if (*watch) return run_watch(c, w);
+    if (*plans) return run_listing(c, true, listen_s);
+    if (*alarms) return run_listing(c, false, listen_s);
+  } catch (const std::length_error& e) {
+    std::cerr << "gnc-ground: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gnc-ground: error: " << e.what() << '\n';
+    return 2;
+  }
+  return 2;
+}

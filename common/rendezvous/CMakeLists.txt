@@ -1,0 +1,21 @@
+# Rendezvous strategy planner (seed 002, DESIGN §10): plain domain library — no files, no clock, no DDS.
+add_library(gnc_rendezvous STATIC
+  case_types.cpp
+  reference_orbit.cpp
+  linear_model.cpp
+  kappa.cpp
+  solve.cpp
+  application_points.cpp
+  search.cpp
+  split.cpp
+  bounds.cpp
+  optimum.cpp
+  propagate.cpp)
+target_include_directories(gnc_rendezvous PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+gnc_warnings(gnc_rendezvous)
+
+# Case files (JSON): the only part that reads files, used by the CLI and the tests.
+add_library(gnc_rendezvous_case STATIC case_file.cpp)
+target_link_libraries(gnc_rendezvous_case PUBLIC gnc_rendezvous nlohmann_json::nlohmann_json)
+gnc_warnings(gnc_rendezvous_case)

@@ -1,0 +1,564 @@
+#include "rendezvous/optimum.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "rendezvous/bounds.hpp"
+
+namespace gnc::rendezvous {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr double kIpoptInfinity = 2e19;
+constexpr std::array<Axis, 3> kAxes{Axis::tangential, Axis::radial, Axis::lateral};
+
+// The discretised problem: every grid point j may carry an impulse in the component space (k components);
+// rows are scaled to unit largest coefficient so that the restricted LPs are well conditioned.
+struct Problem {
+  int rows = 0;                       // equations used (4 or 6)
+  int points = 0;                     // J
+  int comps = 0;                      // k components per point
+  std::vector<Axis> axes;             // the k components
+  Eigen::MatrixXd columns;            // rows × (J k), unscaled: column of component c at point j is j k + c
+  Eigen::VectorXd row_scale;          // rows
+  Eigen::MatrixXd scaled;             // columns with row r divided by row_scale[r]
+  Eigen::VectorXd b;                  // unscaled
+  Eigen::VectorXd b_scaled;
+  std::vector<int> revolution_index;  // per point: index of its revolution-cap constraint, or −1
+  int revolution_caps = 0;            // R
+  double burn_cap = kIpoptInfinity;
+  double revolution_cap = kIpoptInfinity;
+};
+
+// A column of the restricted LP: a unit direction u at grid point j (coefficients A_j u); its variable is
+// the magnitude of the impulse along u.
+struct Column {
+  int point = 0;
+  Eigen::VectorXd u;  // k
+  Eigen::VectorXd a;  // scaled rows
+};
+
+// Restricted LP:  min Σ m_c + M Σ (a⁺ + a⁻)
+//   s.t. Σ_c a_c m_c + a⁺ − a⁻ = B (scaled rows), Σ_{c at j} m_c ≤ c (points with columns),
+//        Σ_{c in rev k} m_c ≤ C (revolutions with columns), m, a± ≥ 0.
+// The artificial variables a± keep every restricted problem feasible; their cost M is far above any dual
+// price of the scaled rows, so they vanish whenever the grid problem is feasible.
+class RestrictedLp final : public Ipopt::TNLP {
+ public:
+  static constexpr double kArtificialCost = 1e4;
+
+  RestrictedLp(const Problem& p, const std::vector<Column>& cols) : p_(p), cols_(cols) {
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const int j = cols[c].point;
+      if (p.burn_cap < kIpoptInfinity) {
+        auto [it, inserted] = point_row_.try_emplace(j, int(point_row_.size()));
+        static_cast<void>(inserted);
+      }
+      const int rev = p.revolution_index[std::size_t(j)];
+      if (rev >= 0) {
+        auto [it, inserted] = rev_row_.try_emplace(rev, int(rev_row_.size()));
+        static_cast<void>(inserted);
+      }
+    }
+  }
+
+  Eigen::VectorXd x_final;
+  Eigen::VectorXd lambda_final;
+
+  int point_cap_row(int point) const {
+    const auto it = point_row_.find(point);
+    return it == point_row_.end() ? -1 : p_.rows + it->second;
+  }
+  int rev_cap_row(int rev) const {
+    const auto it = rev_row_.find(rev);
+    return it == rev_row_.end() ? -1 : p_.rows + int(point_row_.size()) + it->second;
+  }
+  Index column_count() const { return Index(cols_.size()); }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = column_count() + 2 * p_.rows;
+    m = p_.rows + Index(point_row_.size() + rev_row_.size());
+    nnz_jac_g = 0;
+    for (const auto& col : cols_) {
+      nnz_jac_g += p_.rows;
+      if (point_cap_row(col.point) >= 0) ++nnz_jac_g;
+      if (rev_cap_row(p_.revolution_index[std::size_t(col.point)]) >= 0) ++nnz_jac_g;
+    }
+    nnz_jac_g += 2 * p_.rows;
+    nnz_h_lag = 0;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = 0.0;
+      x_u[i] = i < column_count() ? p_.burn_cap : kIpoptInfinity;
+    }
+    for (int r = 0; r < p_.rows; ++r) g_l[r] = g_u[r] = p_.b_scaled[r];
+    for (Index c = p_.rows; c < m; ++c) g_l[c] = -kIpoptInfinity;
+    for (const auto& [j, row] : point_row_) g_u[p_.rows + row] = p_.burn_cap;
+    for (const auto& [k, row] : rev_row_) g_u[p_.rows + Index(point_row_.size()) + row] = p_.revolution_cap;
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (Index i = 0; i < n; ++i) x[i] = 0.1;
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = 0.0;
+    for (Index i = 0; i < n; ++i) f += (i < column_count() ? 1.0 : kArtificialCost) * x[i];
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number*, bool, Number* g) override {
+    for (Index i = 0; i < n; ++i) g[i] = i < column_count() ? 1.0 : kArtificialCost;
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    for (Index c = 0; c < m; ++c) g[c] = 0.0;
+    for (Index i = 0; i < column_count(); ++i) {
+      const Column& col = cols_[std::size_t(i)];
+      for (int r = 0; r < p_.rows; ++r) g[r] += col.a[r] * x[i];
+      if (const int row = point_cap_row(col.point); row >= 0) g[row] += x[i];
+      if (const int row = rev_cap_row(p_.revolution_index[std::size_t(col.point)]); row >= 0) g[row] += x[i];
+    }
+    for (int r = 0; r < p_.rows; ++r) g[r] += x[column_count() + 2 * r] - x[column_count() + 2 * r + 1];
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number*, bool, Index, Index nele, Index* i_row, Index* j_col,
+                  Number* values) override {
+    Index e = 0;
+    auto put = [&](Index row, Index var, double v) {
+      if (values == nullptr) {
+        i_row[e] = row;
+        j_col[e] = var;
+      } else {
+        values[e] = v;
+      }
+      ++e;
+    };
+    for (Index i = 0; i < column_count(); ++i) {
+      const Column& col = cols_[std::size_t(i)];
+      for (int r = 0; r < p_.rows; ++r) put(r, i, col.a[r]);
+      if (const int row = point_cap_row(col.point); row >= 0) put(row, i, 1.0);
+      if (const int row = rev_cap_row(p_.revolution_index[std::size_t(col.point)]); row >= 0) put(row, i, 1.0);
+    }
+    for (int r = 0; r < p_.rows; ++r) {
+      put(r, column_count() + 2 * r, 1.0);
+      put(r, column_count() + 2 * r + 1, -1.0);
+    }
+    return e == nele;
+  }
+
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index nele, Index*, Index*,
+              Number*) override {
+    return nele == 0;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_final = Eigen::Map<const Eigen::VectorXd>(x, n);
+    lambda_final = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
+
+ private:
+  const Problem& p_;
+  const std::vector<Column>& cols_;
+  std::map<int, int> point_row_;
+  std::map<int, int> rev_row_;
+};
+
+const char* status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown";
+}
+
+// Impulses with fixed unit directions: magnitudes m_j ≥ 0 along columns d_j = A_j u_j.
+struct FixedDirections {
+  std::vector<int> point;          // grid point of each kept impulse
+  std::vector<Eigen::VectorXd> u;  // unit direction in component space (k)
+  Eigen::MatrixXd d;               // rows × count
+  Eigen::VectorXd mag;             // magnitudes
+};
+
+// Purification: move along null directions of the active constraints (never increasing Σ m) until a vertex
+// of {A m = B, 0 ≤ m ≤ c, revolution totals ≤ C} is reached, then re-solve the free magnitudes from the
+// active constraints.
+void purify(const Problem& p, FixedDirections& f) {
+  const double cap = p.burn_cap;
+  const double rcap = p.revolution_cap;
+  const int count = int(f.mag.size());
+  const double scale = std::max(1.0, f.mag.maxCoeff());
+  const double zero_tol = 1e-12 * scale;
+  auto at_cap = [&](int i) { return cap < kIpoptInfinity && f.mag[i] >= cap * (1.0 - 1e-10); };
+  auto rev_total = [&](int k) {
+    double t = 0.0;
+    for (int i = 0; i < count; ++i) {
+      if (p.revolution_index[std::size_t(f.point[std::size_t(i)])] == k) t += f.mag[i];
+    }
+    return t;
+  };
+  auto rev_active = [&](int k) { return rcap < kIpoptInfinity && rev_total(k) >= rcap * (1.0 - 1e-10); };
+
+  // Rows of the active-constraint matrix for a set of impulses, each row scaled to unit max.
+  auto active_matrix = [&](const std::vector<int>& set, const std::vector<int>& revs) {
+    Eigen::MatrixXd m(p.rows + int(revs.size()), int(set.size()));
+    for (std::size_t c = 0; c < set.size(); ++c) {
+      m.block(0, Eigen::Index(c), p.rows, 1) = f.d.col(set[c]);
+      for (std::size_t k = 0; k < revs.size(); ++k) {
+        m(p.rows + Eigen::Index(k), Eigen::Index(c)) =
+            p.revolution_index[std::size_t(f.point[std::size_t(set[c])])] == revs[k] ? 1.0 : 0.0;
+      }
+    }
+    return m;
+  };
+
+  for (int guard = 0; guard < 20 * count + 100; ++guard) {
+    std::vector<int> free;
+    for (int i = 0; i < count; ++i) {
+      if (f.mag[i] > zero_tol && !at_cap(i)) free.push_back(i);
+    }
+    std::vector<int> revs;
+    for (int k = 0; k < p.revolution_caps; ++k) {
+      if (rev_active(k)) revs.push_back(k);
+    }
+    const std::size_t rows_m = std::size_t(p.rows) + revs.size();
+    if (free.empty()) break;
+    std::vector<int> sub = free;
+    if (sub.size() > rows_m) {
+      std::partial_sort(sub.begin(), sub.begin() + Eigen::Index(rows_m + 1), sub.end(),
+                        [&](int a, int b) { return f.mag[a] < f.mag[b]; });
+      sub.resize(rows_m + 1);
+    }
+    Eigen::MatrixXd m = active_matrix(sub, revs);
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      const double s = m.row(r).cwiseAbs().maxCoeff();
+      if (s > 0.0) m.row(r) /= s;
+    }
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(m);
+    lu.setThreshold(1e-10);
+    if (lu.rank() == Eigen::Index(sub.size())) break;  // vertex: free columns independent
+    Eigen::VectorXd z = lu.kernel().col(0);
+    if (z.sum() > 0.0) z = -z;
+    double t = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < sub.size(); ++c) {
+      const double mi = f.mag[sub[c]];
+      if (z[Eigen::Index(c)] < 0.0) t = std::min(t, mi / -z[Eigen::Index(c)]);
+      if (z[Eigen::Index(c)] > 0.0 && cap < kIpoptInfinity) t = std::min(t, (cap - mi) / z[Eigen::Index(c)]);
+    }
+    if (rcap < kIpoptInfinity) {
+      std::map<int, double> dz;
+      for (std::size_t c = 0; c < sub.size(); ++c) {
+        dz[p.revolution_index[std::size_t(f.point[std::size_t(sub[c])])]] += z[Eigen::Index(c)];
+      }
+      for (const auto& [k, v] : dz) {
+        if (k >= 0 && v > 0.0 && std::find(revs.begin(), revs.end(), k) == revs.end()) {
+          t = std::min(t, std::max(0.0, rcap - rev_total(k)) / v);
+        }
+      }
+    }
+    if (!std::isfinite(t)) break;
+    for (std::size_t c = 0; c < sub.size(); ++c) {
+      double& mi = f.mag[sub[c]];
+      mi += t * z[Eigen::Index(c)];
+      if (mi < zero_tol) mi = 0.0;
+      if (cap < kIpoptInfinity && mi > cap) mi = cap;
+    }
+  }
+
+  // Re-solve the free magnitudes from the active constraints (capped ones fixed at the cap).
+  std::vector<int> free;
+  Eigen::VectorXd rhs_eq = p.b.head(p.rows);
+  for (int i = 0; i < count; ++i) {
+    if (f.mag[i] <= zero_tol) {
+      f.mag[i] = 0.0;
+    } else if (at_cap(i)) {
+      f.mag[i] = cap;
+      rhs_eq -= cap * f.d.col(i);
+    } else {
+      free.push_back(i);
+    }
+  }
+  if (free.empty()) return;
+  std::vector<int> revs;
+  for (int k = 0; k < p.revolution_caps; ++k) {
+    if (rev_active(k)) revs.push_back(k);
+  }
+  const Eigen::MatrixXd m = active_matrix(free, revs);
+  Eigen::VectorXd rhs(m.rows());
+  rhs.head(p.rows) = rhs_eq;
+  for (std::size_t k = 0; k < revs.size(); ++k) {
+    double fixed = 0.0;
+    for (int i = 0; i < count; ++i) {
+      if (at_cap(i) && p.revolution_index[std::size_t(f.point[std::size_t(i)])] == revs[k]) fixed += cap;
+    }
+    rhs[p.rows + Eigen::Index(k)] = rcap - fixed;
+  }
+  const Eigen::VectorXd y = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(m).solve(rhs);
+  bool ok = y.allFinite();
+  for (Eigen::Index c = 0; ok && c < y.size(); ++c) {
+    ok = y[c] >= -1e-9 * scale && (cap >= kIpoptInfinity || y[c] <= cap * (1.0 + 1e-9));
+    ok = ok && std::abs(y[c] - f.mag[free[std::size_t(c)]]) <= 1e-3 * scale;
+  }
+  if (ok) {
+    for (std::size_t c = 0; c < free.size(); ++c) f.mag[free[c]] = std::max(0.0, y[Eigen::Index(c)]);
+  }
+}
+
+}  // namespace
+
+OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,
+                                  const DeviationVector& b, const OptimumOptions& options) {
+  validate_deviation(b);
+  if (grid.empty()) throw std::invalid_argument("constrained optimum: empty grid");
+  const Components comps = options.components;
+  if (comps.count() == 0) throw std::invalid_argument("constrained optimum: no impulse components");
+  if (comps.lateral && b.size() == kCoplanarRows) {
+    throw std::invalid_argument("constrained optimum: lateral (W) components need a 6-row B");
+  }
+  Problem p;
+  p.rows = int(b.size());
+  if (!comps.lateral && b.size() == kAllRows) {
+    if (b[4] != 0.0 || b[5] != 0.0) {
+      throw std::invalid_argument(
+          "constrained optimum: B has out-of-plane deviations but the impulses have no W component");
+    }
+    p.rows = kCoplanarRows;
+  }
+  p.b = b.head(p.rows);
+  for (Axis a : kAxes) {
+    if (comps.has(a)) p.axes.push_back(a);
+  }
+  p.comps = int(p.axes.size());
+  p.points = int(grid.size());
+  for (const auto& g : grid) validate_psi(g.psi_rad, "grid point");
+  auto check_cap = [](const std::optional<double>& c, const char* what) {
+    if (c && !(std::isfinite(*c) && *c > 0.0)) {
+      throw std::invalid_argument(std::string("constrained optimum: ") + what + " must be positive and finite");
+    }
+  };
+  check_cap(options.cap_per_burn_mps, "cap per burn");
+  check_cap(options.cap_per_revolution_mps, "cap per revolution");
+  if (!std::isfinite(options.tolerance) || options.tolerance <= 0.0 || options.max_iterations <= 0) {
+    throw std::invalid_argument("constrained optimum: tolerance and iteration limit must be positive");
+  }
+  if (options.cap_per_burn_mps) p.burn_cap = *options.cap_per_burn_mps;
+  std::map<int, int> rev_ids;
+  p.revolution_index.assign(grid.size(), -1);
+  if (options.cap_per_revolution_mps) {
+    p.revolution_cap = *options.cap_per_revolution_mps;
+    for (std::size_t j = 0; j < grid.size(); ++j) {
+      auto [it, inserted] = rev_ids.try_emplace(grid[j].revolution, int(rev_ids.size()));
+      static_cast<void>(inserted);
+      p.revolution_index[j] = it->second;
+    }
+    p.revolution_caps = int(rev_ids.size());
+  }
+  const LowerBound lb = lower_bound(DeviationVector(p.b));
+  if (options.cap_per_burn_mps && *options.cap_per_burn_mps * double(grid.size()) < lb.total_mps) {
+    throw std::invalid_argument("constrained optimum: the burn cap times the number of grid points is below the "
+                                "lower bound of " + std::to_string(lb.total_mps) + " m/s");
+  }
+  if (options.cap_per_revolution_mps && *options.cap_per_revolution_mps * double(p.revolution_caps) < lb.total_mps) {
+    throw std::invalid_argument("constrained optimum: the revolution cap times the number of revolutions is below "
+                                "the lower bound of " + std::to_string(lb.total_mps) + " m/s");
+  }
+  p.columns.resize(p.rows, Eigen::Index(p.points) * p.comps);
+  for (int j = 0; j < p.points; ++j) {
+    for (int c = 0; c < p.comps; ++c) {
+      p.columns.col(Eigen::Index(j) * p.comps + c) =
+          model.influence(p.axes[std::size_t(c)], grid[std::size_t(j)].psi_rad).head(p.rows);
+    }
+  }
+  p.row_scale = p.columns.cwiseAbs().rowwise().maxCoeff().cwiseMax(1e-12);
+  p.scaled = p.row_scale.cwiseInverse().asDiagonal() * p.columns;
+  p.b_scaled = p.b.cwiseQuotient(p.row_scale);
+
+  // Column generation over (point, direction) pairs (module comment in optimum.hpp): start from a coarse
+  // subset with the ± axis directions; after each restricted LP, price every grid point with the duals —
+  // the best direction at j is u = A_jᵀ y / ‖A_jᵀ y‖ and its reduced cost 1 + μ_rev + π_j − ‖A_jᵀ y‖ —
+  // and add the most negative ones, until none is negative: then the restricted optimum is the grid optimum.
+  std::vector<Column> cols;
+  std::map<int, std::vector<std::size_t>> cols_at;
+  auto add_column = [&](int j, const Eigen::VectorXd& u) {
+    for (std::size_t c : cols_at[j]) {
+      if (cols[c].u.dot(u) > 1.0 - 1e-10) return false;
+    }
+    cols_at[j].push_back(cols.size());
+    cols.push_back({j, u, p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps) * u});
+    return true;
+  };
+  const int stride = std::max(1, p.points / 150);
+  for (int j = 0; j < p.points; j += stride) {
+    for (int c = 0; c < p.comps; ++c) {
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(p.comps);
+      u[c] = 1.0;
+      add_column(j, u);
+      add_column(j, -u);
+    }
+  }
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  auto opts = app->Options();
+  opts->SetIntegerValue("print_level", options.print_level);
+  opts->SetStringValue("sb", "yes");
+  opts->SetNumericValue("tol", options.tolerance);
+  opts->SetIntegerValue("max_iter", options.max_iterations);
+  opts->SetStringValue("mu_strategy", "adaptive");
+  opts->SetStringValue("linear_solver", "mumps");
+  opts->SetStringValue("jac_c_constant", "yes");
+  opts->SetStringValue("jac_d_constant", "yes");
+  opts->SetStringValue("hessian_constant", "yes");
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+
+  OptimumResult result;
+  result.grid_points = grid.size();
+  constexpr double kPriceTolerance = 1e-7;
+  constexpr int kMaxRounds = 300;
+  constexpr std::size_t kColumnsPerRound = 48;
+  Ipopt::SmartPtr<RestrictedLp> nlp;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    nlp = new RestrictedLp(p, cols);
+    const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+    result.solver_status = status_name(st);
+    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
+      result.iterations += stats->IterationCount();
+    }
+    result.rounds = round + 1;
+    if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) return result;
+    // Duals (Ipopt: ∇f + ∇g λ − z = 0, so the price of the equality rows is y = −λ; inequality rows at their
+    // upper bound carry λ ≥ 0).
+    const Eigen::VectorXd y = -nlp->lambda_final.head(p.rows);
+    std::vector<std::pair<double, int>> candidates;
+    for (int j = 0; j < p.points; ++j) {
+      const Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
+      double threshold = 1.0;
+      if (const int row = nlp->point_cap_row(j); row >= 0) threshold += std::max(0.0, nlp->lambda_final[row]);
+      if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
+        if (const int row = nlp->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, nlp->lambda_final[row]);
+      }
+      const double rc = threshold - g.norm();
+      if (rc < -kPriceTolerance) candidates.push_back({rc, j});
+    }
+    std::sort(candidates.begin(), candidates.end());
+    std::size_t added = 0;
+    for (const auto& [rc, j] : candidates) {
+      if (added >= kColumnsPerRound) break;
+      const Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
+      if (add_column(j, g / g.norm())) ++added;
+    }
+    if (added == 0) {
+      result.solved = true;
+      break;
+    }
+  }
+  if (!result.solved) {
+    result.solver_status = "Column_Generation_Round_Limit";
+    return result;
+  }
+  const Eigen::VectorXd& x = nlp->x_final;
+  const Index ncols = nlp->column_count();
+  if (x.tail(2 * p.rows).sum() > 1e-6 * std::max(1.0, p.b_scaled.norm())) {
+    result.solved = false;
+    result.solver_status = "Infeasible_Caps";
+    return result;
+  }
+
+  // One impulse per point (columns at a common point add), then purification with the directions fixed.
+  std::map<int, Eigen::VectorXd> per_point;
+  for (Index i = 0; i < ncols; ++i) {
+    const Column& col = cols[std::size_t(i)];
+    auto [it, inserted] = per_point.try_emplace(col.point, Eigen::VectorXd::Zero(p.comps));
+    static_cast<void>(inserted);
+    it->second += x[i] * col.u;
+    result.interior_total_dv_mps += x[i];
+  }
+  double largest = 0.0;
+  for (const auto& [j, v] : per_point) largest = std::max(largest, v.norm());
+  const double keep = 1e-9 * std::max(largest, 1e-3);
+  FixedDirections f;
+  std::vector<double> mags;
+  for (const auto& [j, v] : per_point) {
+    const double n = v.norm();
+    if (n <= keep) continue;
+    f.point.push_back(j);
+    f.u.push_back(v / n);
+    mags.push_back(std::min(n, p.burn_cap));
+  }
+  f.mag = Eigen::Map<const Eigen::VectorXd>(mags.data(), Eigen::Index(mags.size()));
+  f.d.resize(p.rows, Eigen::Index(mags.size()));
+  for (std::size_t i = 0; i < mags.size(); ++i) {
+    f.d.col(Eigen::Index(i)) = p.columns.middleCols(Eigen::Index(f.point[i]) * p.comps, p.comps) * f.u[i];
+  }
+  if (!mags.empty()) purify(p, f);
+
+  Strategy s;
+  std::map<int, double> rev_totals;
+  for (std::size_t i = 0; i < mags.size(); ++i) {
+    if (f.mag[Eigen::Index(i)] <= 0.0) continue;
+    Maneuver m;
+    m.psi_rad = grid[std::size_t(f.point[i])].psi_rad;
+    for (int c = 0; c < p.comps; ++c) {
+      const double v = f.mag[Eigen::Index(i)] * f.u[i][c];
+      switch (p.axes[std::size_t(c)]) {
+        case Axis::tangential: m.t_mps = v; break;
+        case Axis::radial: m.n_mps = v; break;
+        case Axis::lateral: m.w_mps = v; break;
+      }
+    }
+    s.maneuvers.push_back(m);
+    rev_totals[grid[std::size_t(f.point[i])].revolution] += m.dv_mps();
+  }
+  result.strategy = normalized(std::move(s), 1e-12);
+  result.residual = model.residual(result.strategy, b);
+  result.max_burn_mps = result.strategy.max_burn_mps();
+  for (const auto& [rev, total] : rev_totals) {
+    result.max_revolution_total_mps = std::max(result.max_revolution_total_mps, total);
+  }
+  result.caps_respected =
+      (!options.cap_per_burn_mps || result.max_burn_mps <= *options.cap_per_burn_mps * (1.0 + 1e-6)) &&
+      (!options.cap_per_revolution_mps ||
+       result.max_revolution_total_mps <= *options.cap_per_revolution_mps * (1.0 + 1e-6));
+  return result;
+}
+
+}  // namespace gnc::rendezvous

@@ -1,0 +1,55 @@
+#pragma once
+// Constrained optimum (beyond seed 002, DESIGN §10): minimise F = Σ |Δv_j| over a dense grid of application
+// points subject to the linear equations, a cap on each burn and a cap on each revolution's total:
+//   min Σ_j |Δv_j|   s.t.   Σ_j A(ψ_j) Δv_j = B,   |Δv_j| ≤ c,   Σ_{j ∈ rev k} |Δv_j| ≤ C  (every k).
+// The impulse at point j is written as Σ_c m_c u_c, magnitudes m_c ≥ 0 along unit directions u_c of its
+// component space, so that Σ m_c is an epigraph variable of ‖Δv_j‖ (exact at the optimum, where the
+// directions at a point coincide). Tangential-only impulses need just u = ±T: a linear programme. With N
+// and/or W components the directions are generated: column generation over (point, direction) pairs, each
+// restricted problem an LP solved with Ipopt, and the pricing of every grid point with the LP duals y —
+// best direction A_jᵀ y / ‖A_jᵀ y‖, reduced cost 1 + μ_rev + π_j − ‖A_jᵀ y‖ (primer-vector condition) —
+// until no reduced cost is negative: then the restricted optimum is the optimum of the full grid problem,
+// Euclidean norm included. The LP solution is finally purified to a vertex with the burn directions fixed
+// (never increasing F) and its free magnitudes re-solved from the equations, so that the strategy has few
+// impulses and satisfies the equations to round-off.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rendezvous/application_points.hpp"
+#include "rendezvous/case_types.hpp"
+#include "rendezvous/linear_model.hpp"
+
+namespace gnc::rendezvous {
+
+struct OptimumOptions {
+  Components components{};                      // T only → LP
+  std::optional<double> cap_per_burn_mps;       // c
+  std::optional<double> cap_per_revolution_mps; // C
+  double tolerance = 1e-9;                      // Ipopt tol
+  int max_iterations = 1000;
+  int print_level = 0;                          // Ipopt print_level (0: silent)
+};
+
+struct OptimumResult {
+  Strategy strategy;
+  EquationResidual residual;
+  std::string solver_status;  // Ipopt's return status, e.g. "Solve_Succeeded"
+  bool solved = false;        // Ipopt converged (possibly to acceptable level)
+  int iterations = 0;                  // Ipopt iterations, all rounds
+  int rounds = 0;                      // column-generation rounds (restricted LPs solved)
+  double interior_total_dv_mps = 0.0;  // F of Ipopt's last restricted LP, before purification
+  std::size_t grid_points = 0;
+  double max_burn_mps = 0.0;
+  double max_revolution_total_mps = 0.0;
+  bool caps_respected = true;  // within 1e-6 relative of each cap
+};
+
+// Throws std::invalid_argument for invalid inputs (empty grid, ψ < 0, non-positive caps, lateral components
+// with a 4-row B, T-only impulses with out-of-plane rows of B that are not zero) and for caps that cannot
+// reach the lower bound of bounds.hpp (too few points or revolutions for the needed Δv). An Ipopt failure
+// (e.g. infeasible caps) is reported in the result with solved = false.
+OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,
+                                  const DeviationVector& b, const OptimumOptions& options);
+
+}  // namespace gnc::rendezvous

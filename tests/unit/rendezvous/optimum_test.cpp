@@ -1,0 +1,131 @@
+// Constrained optimum over a dense grid (Ipopt), against the seed's reference and split strategies.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+
+#include "rendezvous/bounds.hpp"
+#include "rendezvous/optimum.hpp"
+#include "rendezvous/split.hpp"
+#include "seed_cases.hpp"
+
+namespace gnc::rendezvous {
+namespace {
+
+using test::load_seed_case;
+
+// Absolute slack for comparisons with feasible strategies: Ipopt's tolerance on F (~1e-9 relative) and the
+// purification's re-solve leave F within micro-m/s of the optimum.
+constexpr double kSlackMps = 1e-4;
+
+struct Prepared {
+  RendezvousCase c;
+  LinearModel model;
+  std::vector<GridPoint> grid;  // 72 h at 1°, plus the reference points
+  Solution reference;
+  SplitResult split;
+  OptimumOptions options;
+};
+
+Prepared prepare(const std::string& file) {
+  auto c = load_seed_case(file);
+  const LinearModel model(case_kappa(c));
+  auto grid = optimum_grid(c);
+  const auto reference = solve_strategy(model, c.points, c.b);
+  const auto split = split_first_maneuver(
+      model, c.points, c.b,
+      {0.5, c.mode == CaseMode::noncoplanar ? WeightForm::lateral_in_first : WeightForm::uniform});
+  const RendezvousPoint rdv = *c.rendezvous;
+  grid.push_back({split.second_psi_rad, revolution_of(rdv, split.second_psi_rad)});
+  OptimumOptions options;
+  options.components = c.optimum->components.value_or(default_optimum_components(c.mode));
+  return {std::move(c), model, std::move(grid), reference, split, options};
+}
+
+void check_caps(const OptimumResult& r, const OptimumOptions& o, const std::vector<GridPoint>& grid) {
+  EXPECT_TRUE(r.caps_respected);
+  if (o.cap_per_burn_mps) {
+    EXPECT_LE(r.max_burn_mps, *o.cap_per_burn_mps * (1.0 + 1e-6));
+  }
+  // Independent re-count of the revolution totals from the grid.
+  std::map<double, int> rev_of;
+  for (const auto& g : grid) rev_of[g.psi_rad] = g.revolution;
+  std::map<int, double> totals;
+  for (const auto& m : r.strategy.maneuvers) totals[rev_of.at(m.psi_rad)] += m.dv_mps();
+  if (o.cap_per_revolution_mps) {
+    for (const auto& [rev, total] : totals) {
+      EXPECT_LE(total, *o.cap_per_revolution_mps * (1.0 + 1e-6)) << rev;
+    }
+  }
+}
+
+class SeedOptimum : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SeedOptimum, UncappedNeverAboveTheReference) {
+  const auto p = prepare(GetParam());
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  std::cout << "  " << GetParam() << ": uncapped optimum F = " << r.strategy.total_dv_mps() << " m/s ("
+            << r.strategy.maneuvers.size() << " impulses, " << r.iterations << " Ipopt iterations, interior F = "
+            << r.interior_total_dv_mps << "), reference F = " << p.reference.strategy.total_dv_mps()
+            << ", lower bound " << lower_bound(p.c.b).total_mps << "\n";
+  ASSERT_TRUE(r.solved) << r.solver_status;
+  EXPECT_LE(r.strategy.total_dv_mps(), p.reference.strategy.total_dv_mps() + kSlackMps);
+  EXPECT_GE(r.strategy.total_dv_mps(), lower_bound(p.c.b).total_mps - kSlackMps);
+  EXPECT_LE(r.residual.relative, 1e-9);
+  EXPECT_LE(r.strategy.total_dv_mps(), r.interior_total_dv_mps + kSlackMps);  // purification never adds
+}
+
+TEST_P(SeedOptimum, CappedAtTheSplitsLargestBurnNeverAboveTheSplit) {
+  auto p = prepare(GetParam());
+  p.options.cap_per_burn_mps = p.split.strategy.max_burn_mps();
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  std::cout << "  " << GetParam() << ": capped at " << *p.options.cap_per_burn_mps << " m/s: F = "
+            << r.strategy.total_dv_mps() << " m/s (largest burn " << r.max_burn_mps << "), split F = "
+            << p.split.strategy.total_dv_mps() << "\n";
+  ASSERT_TRUE(r.solved) << r.solver_status;
+  EXPECT_LE(r.strategy.total_dv_mps(), p.split.strategy.total_dv_mps() + kSlackMps);
+  EXPECT_LE(r.residual.relative, 1e-9);
+  check_caps(r, p.options, p.grid);
+}
+
+INSTANTIATE_TEST_SUITE_P(rendezvous_AtvCases, SeedOptimum, ::testing::ValuesIn(test::seed_case_files()));
+
+// Case 2 (κ fitted): the 4-impulse "optimum" of Table 3 (204.30 m/s) is not optimal; the linear optimum is at
+// the e-vector bound, 197.3 m/s (DESIGN §10).
+TEST(rendezvous_Optimum, Case2ReachesTheLinearOptimum) {
+  const auto p = prepare("atv_case2_coplanar.json");
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  ASSERT_TRUE(r.solved);
+  EXPECT_LE(r.strategy.total_dv_mps(), 197.5);
+}
+
+TEST(rendezvous_Optimum, RevolutionCapIsRespected) {
+  auto p = prepare("atv_case2_coplanar.json");
+  p.options.cap_per_burn_mps = 60.0;
+  p.options.cap_per_revolution_mps = 90.0;
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  std::cout << "  case 2 with 60 m/s per burn and 90 m/s per revolution: F = " << r.strategy.total_dv_mps()
+            << " m/s in " << r.strategy.maneuvers.size() << " impulses\n";
+  ASSERT_TRUE(r.solved) << r.solver_status;
+  check_caps(r, p.options, p.grid);
+  EXPECT_LE(r.residual.relative, 1e-9);
+  EXPECT_GE(r.strategy.total_dv_mps(), lower_bound(p.c.b).total_mps - kSlackMps);
+}
+
+TEST(rendezvous_Optimum, RejectsBadInputs) {
+  const auto p = prepare("atv_case2_coplanar.json");
+  OptimumOptions o = p.options;
+  EXPECT_THROW(constrained_optimum(p.model, {}, p.c.b, o), std::invalid_argument);
+  o.cap_per_burn_mps = -1.0;
+  EXPECT_THROW(constrained_optimum(p.model, p.grid, p.c.b, o), std::invalid_argument);
+  o.cap_per_burn_mps = 1e-3;  // 1e-3 m/s × 16 600 points cannot reach 197 m/s
+  EXPECT_THROW(constrained_optimum(p.model, p.grid, p.c.b, o), std::invalid_argument);
+  o = p.options;
+  o.components = Components{true, false, true};
+  EXPECT_THROW(constrained_optimum(p.model, p.grid, p.c.b, o), std::invalid_argument);
+  const auto c3 = load_seed_case("atv_case3_noncoplanar.json");
+  EXPECT_THROW(constrained_optimum(p.model, p.grid, c3.b, p.options), std::invalid_argument);  // W rows, no W
+}
+
+}  // namespace
+}  // namespace gnc::rendezvous

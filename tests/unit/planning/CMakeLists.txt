@@ -1,0 +1,5 @@
+gnc_unit_test(planning_tests
+  maneuver_profile_test.cpp
+  eigenaxis_test.cpp
+  eigenaxis_closed_loop_test.cpp)
+target_link_libraries(planning_tests PRIVATE gnc_planning_eigenaxis)

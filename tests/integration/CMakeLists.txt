@@ -5,3 +5,4 @@ target_compile_definitions(analyze_cli_tests PRIVATE GNC_ANALYZE="$<TARGET_FILE:
 add_dependencies(analyze_cli_tests gnc-analyze)
 gnc_warnings(analyze_cli_tests)
 gtest_discover_tests(analyze_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+add_subdirectory(launcher)

@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""A stand-in for a GN&C service, so the launcher can be tested without DDS.
+
+It takes the service contract (--domain N --config FILE), echoes every other argument it got, prints a
+tick line every --period seconds, and on demand exits after a while, ignores SIGTERM, or leaves a grandchild
+process in its process group (to prove the launcher cleans whole groups).
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+
+def say(name, text):
+    print(f"{name} {text}", flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--domain", required=True)
+    p.add_argument("--config", required=True)
+    p.add_argument("--name", default=os.path.basename(sys.argv[0]))
+    p.add_argument("--period", type=float, default=0.2)
+    p.add_argument("--exit-after", type=float, default=-1.0, help="exit after this many seconds (< 0: never)")
+    p.add_argument("--exit-code", type=int, default=0)
+    p.add_argument("--ignore-term", type=int, default=0)
+    p.add_argument("--grandchild", type=int, default=0)
+    p.add_argument("--role", default="service")
+    opts, extra = p.parse_known_args()
+
+    if opts.role == "grandchild":
+        signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
+        say(opts.name, f"grandchild pid={os.getpid()} pgid={os.getpgrp()}")
+        while True:
+            time.sleep(1)
+
+    def on_term(*_):
+        if opts.ignore_term:
+            say(opts.name, "ignoring SIGTERM")
+        else:
+            say(opts.name, "got SIGTERM, exiting")
+            sys.exit(0)
+
+    signal.signal(signal.SIGTERM, on_term)
+    say(opts.name, f"up pid={os.getpid()} domain={opts.domain} config={opts.config} extra={' '.join(extra)}")
+    if opts.grandchild:
+        subprocess.Popen([sys.executable, os.path.realpath(__file__), "--role", "grandchild", "--name", opts.name,
+                          "--domain", opts.domain, "--config", opts.config])
+    print(f"{opts.name} to stderr", file=sys.stderr, flush=True)
+    start, tick = time.monotonic(), 0
+    while opts.exit_after < 0 or time.monotonic() - start < opts.exit_after:
+        say(opts.name, f"tick {tick}")
+        tick += 1
+        time.sleep(opts.period)
+    say(opts.name, f"exiting with code {opts.exit_code}")
+    return opts.exit_code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

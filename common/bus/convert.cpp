@@ -69,4 +69,27 @@ gnc::EphemerisState to_wire(const ephem::EphemerisSnapshot& s, const ephem::Orbi
   return out;
 }
 
+ephem::EphemerisSnapshot from_wire(const gnc::EphemerisState& e) {
+  ephem::EphemerisSnapshot s;
+  s.t_s = e.header().stamp().t_s();
+  s.orbit.r_I = from_wire(e.r_I());
+  s.orbit.v_I = from_wire(e.v_I());
+  s.q_L_I = from_wire(e.q_L_I()).normalized();
+  s.w_LI_I = from_wire(e.w_LI_I());
+  s.sun_I = from_wire(e.sun_I());
+  s.beta_rad = math::deg_to_rad(e.beta_deg());
+  s.sunlit = e.sunlit();
+  s.orbit_angle_from_noon_rad = math::deg_to_rad(e.orbit_angle_from_noon_deg());
+  return s;
+}
+
+ScenarioGeometry scenario_of(const gnc::EphemerisState& e) {
+  return {e.synthetic_geometry(), e.synthetic_beta_deg(), e.epoch_jd_utc()};
+}
+
+ephem::EphemerisModel make_ephemeris_model(const ephem::CircularOrbitParams& orbit, const ScenarioGeometry& scenario) {
+  if (scenario.synthetic) return ephem::EphemerisModel::synthetic_beta(math::deg_to_rad(scenario.beta_deg), orbit);
+  return {ephem::CircularOrbit(orbit), ephem::SunModel::from_epoch(scenario.epoch_jd_utc)};
+}
+
 }  // namespace gnc::bus

@@ -27,5 +27,17 @@ std::string bounded(std::string_view value, std::size_t bound, std::string_view 
 
 // ephemeris/state from the model's snapshot and the current orbit's events.
 gnc::EphemerisState to_wire(const ephem::EphemerisSnapshot& snapshot, const ephem::OrbitEvents& events);
+// The snapshot carried by ephemeris/state (what a consumer of the topic knows at that tick).
+ephem::EphemerisSnapshot from_wire(const gnc::EphemerisState& state);
+
+// The scenario a service must model identically to gnc-ephemeris: the configuration's orbit with the
+// geometry that ephemeris/state announces.
+struct ScenarioGeometry {
+  bool synthetic = false;
+  double beta_deg = 0.0;
+  double epoch_jd_utc = 0.0;
+};
+ScenarioGeometry scenario_of(const gnc::EphemerisState& state);
+ephem::EphemerisModel make_ephemeris_model(const ephem::CircularOrbitParams& orbit, const ScenarioGeometry& scenario);
 
 }  // namespace gnc::bus

@@ -10,9 +10,8 @@
 namespace gnc::services {
 namespace {
 
-ephem::EphemerisModel make_model(const config::IssConfig& config, const EphemerisOptions& options) {
-  if (options.beta_deg) return ephem::EphemerisModel::synthetic_beta(math::deg_to_rad(*options.beta_deg), config.orbit);
-  return {ephem::CircularOrbit(config.orbit), ephem::SunModel::from_epoch(config.epoch_jd_utc)};
+bus::ScenarioGeometry scenario_from(const config::IssConfig& config, const EphemerisOptions& options) {
+  return {options.beta_deg.has_value(), options.beta_deg.value_or(0.0), config.epoch_jd_utc};
 }
 
 void track(LockstepPeer& peer, std::uint64_t tick) {
@@ -28,7 +27,8 @@ void liveliness(LockstepPeer& peer, const bus::LivelinessChange& change) {
 }  // namespace
 
 EphemerisService::EphemerisService(bus::Bus& bus, const config::IssConfig& config, const EphemerisOptions& options)
-    : bus_(bus), options_(options), model_(make_model(config, options)) {
+    : bus_(bus), options_(options), scenario_(scenario_from(config, options)),
+      model_(bus::make_ephemeris_model(config.orbit, scenario_)) {
   health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-ephemeris");
   state_writer_ = std::make_unique<bus::Writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(bus_, bus::kEphemerisState);
   ack_writer_ = std::make_unique<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>>(bus_, bus::kGroundAck);
@@ -96,6 +96,9 @@ void EphemerisService::publish_tick() {
   msg.header(bus::make_header("gnc-ephemeris", ++seq_, t, k));
   msg.time_scale(options_.time_scale);
   msg.control_rate_hz(options_.rate_hz);
+  msg.synthetic_geometry(scenario_.synthetic);
+  msg.synthetic_beta_deg(scenario_.beta_deg);
+  msg.epoch_jd_utc(scenario_.epoch_jd_utc);
   if (state_writer_->write(msg)) ++counters_.samples_out; else ++counters_.errors;
   published_tick_ = k;
   published_at_ = std::chrono::steady_clock::now();

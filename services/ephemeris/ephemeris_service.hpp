@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bus/bus.hpp"
+#include "bus/convert.hpp"
 #include "bus/event_queue.hpp"
 #include "bus/health.hpp"
 #include "bus/service_log.hpp"
@@ -59,6 +60,7 @@ class EphemerisService {
 
   bus::Bus& bus_;
   EphemerisOptions options_;
+  bus::ScenarioGeometry scenario_;
   ephem::EphemerisModel model_;
   bus::ServiceLog log_{"gnc-ephemeris"};
   bus::EventQueue events_;

@@ -1,2 +1,2 @@
-gnc_unit_test(thermal_tests ssv_closed_form_test.cpp ssv_stream_test.cpp direction_grid_test.cpp)
+gnc_unit_test(thermal_tests alarm_tracker_test.cpp ssv_closed_form_test.cpp ssv_stream_test.cpp direction_grid_test.cpp)
 target_link_libraries(thermal_tests PRIVATE gnc_thermal gnc_trajectory)

@@ -1,0 +1,107 @@
+#include "maneuver/executive.hpp"
+
+#include <stdexcept>
+
+namespace gnc::maneuver {
+
+Executive::Executive(const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& ephemeris,
+                     const thermal::SsvThresholds& thresholds, const math::Quat& initial_q_B_L, std::string initial_id,
+                     const ExecutiveOptions& options)
+    : model_(model), ephemeris_(ephemeris), thresholds_(thresholds), options_(options) {
+  hold_at(initial_q_B_L, 0.0, std::move(initial_id));
+  last_ = hold_->at(0.0);
+}
+
+void Executive::hold_at(const math::Quat& q_B_L, double t_s, std::string id) {
+  planning::EigenaxisRequest r;
+  r.q_B_L0 = q_B_L;
+  r.q_B_Lf = q_B_L;
+  r.t0_s = t_s;
+  r.duration_s = 1.0;
+  hold_ = std::make_unique<planning::EigenaxisManeuver>(r, model_, ephemeris_);
+  hold_q_B_L_ = math::canonical(q_B_L);
+  context_id_ = std::move(id);
+}
+
+std::variant<Plan, std::string> Executive::plan(const ManeuverRequest& request, double t_now_s) const {
+  if (const auto b = busy()) return "maneuver " + *b + " is in progress; abort it first";
+  auto resolved = resolve(request, hold_q_B_L_, t_now_s, options_.control_dt_s, ephemeris_, options_.envelope);
+  if (auto* reason = std::get_if<std::string>(&resolved)) return *reason;
+  Plan p;
+  p.request = std::get<ResolvedRequest>(resolved);
+  planning::EigenaxisRequest r;
+  r.q_B_L0 = p.request.from.q_B_L();
+  r.q_B_Lf = p.request.to.q_B_L();
+  r.t0_s = p.request.t0_s;
+  r.duration_s = p.request.duration_s;
+  try {
+    p.path = std::make_shared<const planning::EigenaxisManeuver>(r, model_, ephemeris_);
+    p.samples = p.path->sample(options_.plan_sample_dt_s);
+    const double propellant = p.path->predicted_propellant_kg();
+    p.screening = screen(p.samples, propellant, propellant, thresholds_);
+  } catch (const std::invalid_argument& e) {
+    return std::string("cannot plan: ") + e.what();
+  }
+  return p;
+}
+
+std::optional<std::string> Executive::busy() const {
+  if (plan_) return plan_->request.id;
+  return std::nullopt;
+}
+
+void Executive::commit(Plan plan) {
+  if (plan_) throw std::logic_error("a maneuver is already in progress");
+  plan_ = std::move(plan);
+  started_ = false;
+}
+
+std::optional<std::string> Executive::hold(const std::string& id, const std::string& attitude, double t_now_s) {
+  if (const auto b = busy()) return "maneuver " + *b + " is in progress; abort it first";
+  math::Quat target = hold_q_B_L_;
+  if (!attitude.empty()) {
+    try {
+      target = frames::parse_attitude(attitude).q_B_L();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    const double off_deg = math::rad_to_deg(math::attitude_error_rad(target, hold_q_B_L_));
+    if (off_deg > options_.envelope.from_tolerance_deg)
+      return "hold target is " + std::to_string(off_deg).substr(0, 5) + " deg away; use a maneuver to get there";
+  }
+  hold_at(target, t_now_s, id);
+  return std::nullopt;
+}
+
+std::variant<std::string, std::string> Executive::abort(const std::string& id, double t_now_s) {
+  if (!plan_) return std::variant<std::string, std::string>(std::in_place_index<1>, "nothing to abort");
+  const std::string aborted = plan_->request.id;
+  plan_.reset();
+  started_ = false;
+  hold_at(last_.q_B_L, t_now_s, id);
+  return std::variant<std::string, std::string>(std::in_place_index<0>, aborted);
+}
+
+TickReference Executive::at_tick(double t_s) {
+  TickReference out;
+  if (plan_ && !started_ && t_s >= plan_->t0_s() - 1e-9) {
+    started_ = true;
+    context_id_ = plan_->request.id;
+    out.events.push_back({EventKind::kStarted, plan_->request.id});
+  }
+  if (plan_ && started_ && t_s >= plan_->tf_s() - 1e-9) {
+    const std::string id = plan_->request.id;
+    const math::Quat final_q_B_L = plan_->request.to.q_B_L();
+    plan_.reset();
+    started_ = false;
+    hold_at(final_q_B_L, t_s, id);  // the completed maneuver's id stays the context while holding its target
+    out.events.push_back({EventKind::kCompleted, id});
+  }
+  out.maneuvering = plan_ && started_;
+  out.reference = out.maneuvering ? plan_->path->at(t_s) : hold_->at(t_s);
+  out.context_id = context_id_;
+  last_ = out.reference;
+  return out;
+}
+
+}  // namespace gnc::maneuver

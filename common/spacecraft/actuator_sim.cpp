@@ -41,8 +41,8 @@ ActuatorSimCore::ActuatorSimCore(const SpacecraftModel& model, const ActuatorSim
 
 void ActuatorSimCore::reset(double t_s, const Quat& q_B_I, const Vec3& w_B, double propellant_used_kg) {
   if (!std::isfinite(t_s)) throw std::invalid_argument("actuator sim reset: time is not finite");
-  if (!q_B_I.coeffs().allFinite() || !(q_B_I.norm() > 0.5))
-    throw std::invalid_argument("actuator sim reset: q_B_I must be a finite unit quaternion");
+  if (!math::is_unit_quaternion(q_B_I.w(), q_B_I.x(), q_B_I.y(), q_B_I.z(), 1e-6))
+    throw std::invalid_argument("actuator sim reset: q_B_I must be a finite unit quaternion (within 1e-6)");
   if (!w_B.allFinite()) throw std::invalid_argument("actuator sim reset: w_B is not finite");
   if (!std::isfinite(propellant_used_kg) || propellant_used_kg < 0.0)
     throw std::invalid_argument("actuator sim reset: propellant used must be >= 0");
@@ -119,6 +119,22 @@ AttitudeReference ActuatorSimCore::reference_at(const ephem::EphemerisSnapshot& 
   ref.tau_ff_B = inverse_dynamics_torque_B(model_, hold.q_B_I, hold.w_B, Vec3::Zero(),
                                            OrbitSample{at.orbit.r_I, at.orbit.v_I});
   return ref;
+}
+
+ActuatorTick ActuatorSimCore::report(const ephem::EphemerisSnapshot& at) const {
+  if (!std::isfinite(at.t_s) || std::abs(at.t_s - state_.t_s) > 1e-6)
+    throw std::invalid_argument("actuator sim report: ephemeris time " + seconds(at.t_s) +
+                                " does not match the simulator time " + seconds(state_.t_s));
+  ActuatorTick tick;
+  tick.t_s = state_.t_s;
+  tick.q_B_I = state_.q_B_I;
+  tick.q_B_L = math::canonical(state_.q_B_I * at.q_L_I.conjugate());
+  tick.ypr = frames::ypr_from_q_B_L(tick.q_B_L);
+  tick.w_B = state_.w_B;
+  tick.propellant_used_kg = state_.propellant_used_kg;
+  tick.mode = state_.mode;
+  tick.safe_hold_reason = state_.safe_hold_reason;
+  return tick;
 }
 
 ActuatorTick ActuatorSimCore::step(const ephem::EphemerisSnapshot& at, const std::optional<AttitudeCommand>& command,

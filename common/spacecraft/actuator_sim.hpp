@@ -81,7 +81,8 @@ class ActuatorSimCore {
   // Throws std::invalid_argument for a non-positive timeout or substep.
   explicit ActuatorSimCore(const SpacecraftModel& model, const ActuatorSimOptions& options = {});
 
-  // Throws std::invalid_argument for a non-finite time/rate or a zero or non-finite quaternion.
+  // Throws std::invalid_argument for a non-finite time or rate, a quaternion that is not unit within 1e-6, or
+  // a negative propellant count.
   void reset(double t_s, const Quat& q_B_I, const Vec3& w_B, double propellant_used_kg = 0.0);
 
   // Validates and queues a command; state is unchanged when it is rejected.
@@ -94,6 +95,10 @@ class ActuatorSimCore {
   // Same, propagating the snapshot's orbit across the cycle (what the DDS service has).
   ActuatorTick step(const ephem::EphemerisSnapshot& at_t_k, const std::optional<AttitudeCommand>& command,
                     double dt_s);
+
+  // The current state as telemetry at the snapshot's time (which must match), without stepping: e.g. the
+  // attitude/state of tick 0 right after reset. Torques, on-times and the tick's propellant are zero.
+  ActuatorTick report(const ephem::EphemerisSnapshot& at) const;
 
   const ActuatorSimState& state() const { return state_; }
   const SpacecraftModel& model() const { return model_; }

@@ -16,7 +16,7 @@ ControllerGains design_controller(const SpacecraftModel& model, const Controller
   g.rate_demand_per_error_per_s = wn / (2.0 * zeta);
   g.tau_max_nm = model.max_torque_nm();
   const Vec3 accel_rad_per_s2 = g.tau_max_nm.cwiseQuotient(model.inertia_kg_m2.diagonal());
-  g.max_correction_rate_rad_per_s = 2.0 * zeta * 0.5 * accel_rad_per_s2 / wn;
+  g.max_correction_rate_rad_per_s = zeta * accel_rad_per_s2 / wn;
   return g;
 }
 

@@ -3,9 +3,13 @@
 // (small-angle rotation vector of the body relative to the reference) and the rate error, saturated per axis
 // at the thruster torque τ_max,i = F L_i.
 //
-// Gains from the inertia: τ_pd = −J (ωn² θ + 2ζωn Δw), i.e. Kp = ωn² J, Kd = 2ζωn J. Scaling by the full J
-// (products of inertia included) makes the linearised closed loop J θ̈ = τ_pd decouple into three identical
-// second-order loops, and a pulse on one axis moves the other axes' PD demand by nothing.
+// Gains from the inertia, per body axis: τ_pd,i = −J_ii (ωn² θ_i + 2ζωn Δw_i), i.e. Kp = ωn² diag(J),
+// Kd = 2ζωn diag(J). The loops are per axis because the thrusters' deadband is per axis: with the full J
+// (products of inertia) in the gains, a pitch error parked inside the pitch deadband (0.1°) projects
+// J_xy ωn² θ_y ≈ 225 N·m into the roll demand — more than the 2.5 m roll couple's correction authority — and
+// roll drifted 2.7° away during the 93-min eigenaxis. With diag(J) the linearised closed loop
+// θ̈ = −J⁻¹ diag(J) (ωn² θ + 2ζωn θ̇) has modes ωn √λ_k, ζ √λ_k with λ_k the eigenvalues of the SPD-similar
+// J⁻¹ diag(J) (≈ 0.8–1.3 for the ISS), all stable; the products of inertia act as a bounded coupling.
 //
 // Default ωn = 0.15 rad/s (0.024 Hz), ζ = 0.7 — why:
 //  * the minimum on-time makes the PWM a deadband: at 10 Hz no torque below t_min/T · τ_max = 40 % of τ_max
@@ -16,10 +20,10 @@
 //    body), and ωn·T = 0.015 at 10 Hz, so the zero-order hold costs < 1° of phase.
 // Because J-scaled gains at this bandwidth saturate the weak roll couples (2.5 m arm) beyond 0.03° of error,
 // the attitude term is written as a rate demand w_corr = −(ωn/2ζ) θ, limited per axis to
-// w_max,i = 2ζ ½a_i/ωn with a_i = τ_max,i/J_ii: from that rate the couples can brake, using half their
-// authority, within the distance over which the loop is linear again. Inside the limit the law is exactly the
-// PD above; outside it slews at w_max instead of overshooting by many degrees (a saturated high-gain PD on a
-// double integrator overshoots by ~θ0 per swing and wastes propellant).
+// w_max,i = ζ a_i / ωn with a_i = τ_max,i / J_ii: from that rate a quarter of the couple's authority brakes the
+// body within θ_s = (2ζ/ωn) w_max, the error at which the loop is linear again (w²/(2 · a/4) = θ_s). Inside
+// the limit the law is exactly the PD above; outside it slews at w_max instead of overshooting by many degrees
+// (a saturated high-gain PD on a double integrator overshoots by ~θ0 per swing and wastes propellant).
 #include "spacecraft/integrator.hpp"
 
 namespace gnc::spacecraft {
@@ -30,8 +34,8 @@ struct ControllerDesign {
 };
 
 struct ControllerGains {
-  Mat3 kd_nm_s_per_rad = Mat3::Zero();             // 2ζωn J
-  double rate_demand_per_error_per_s = 0.0;        // ωn / 2ζ (so Kp = Kd · this = ωn² J)
+  Mat3 kd_nm_s_per_rad = Mat3::Zero();             // 2ζωn diag(J)
+  double rate_demand_per_error_per_s = 0.0;        // ωn / 2ζ (so Kp = Kd · this = ωn² diag(J))
   Vec3 max_correction_rate_rad_per_s = Vec3::Zero();
   Vec3 tau_max_nm = Vec3::Zero();
 

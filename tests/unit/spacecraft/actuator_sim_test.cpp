@@ -43,6 +43,11 @@ TEST(ActuatorSim, StartsInSafeHoldAndTracksOnceCommanded) {
   f.sim.reset(0.0, s0.q_B_I, s0.w_B);
   EXPECT_EQ(f.sim.state().mode, ActuatorMode::kSafeHold);
   EXPECT_EQ(f.sim.state().safe_hold_reason, "no command yet");
+  const ActuatorTick t0 = f.sim.report(f.eph.at(0.0));
+  EXPECT_EQ(t0.t_s, 0.0);
+  EXPECT_LT(math::attitude_error_rad(t0.q_B_L, Quat::Identity()), 1e-12);
+  EXPECT_EQ(t0.mode, ActuatorMode::kSafeHold);
+  EXPECT_THROW(f.sim.report(f.eph.at(1.0)), std::invalid_argument);
   const ActuatorTick idle = f.step();
   EXPECT_EQ(idle.mode, ActuatorMode::kSafeHold);
   EXPECT_EQ(to_string(idle.mode), "SAFE_HOLD");
@@ -264,6 +269,8 @@ TEST(ActuatorSim, BadStepsAreRejectedClearly) {
   }
   EXPECT_THROW(f.sim.reset(NAN, Quat::Identity(), Vec3::Zero()), std::invalid_argument);
   EXPECT_THROW(f.sim.reset(0.0, Quat(0, 0, 0, 0), Vec3::Zero()), std::invalid_argument);
+  EXPECT_THROW(f.sim.reset(0.0, Quat(1.001, 0, 0, 0), Vec3::Zero()), std::invalid_argument);
+  EXPECT_THROW(f.sim.reset(0.0, Quat::Identity(), Vec3(NAN, 0, 0)), std::invalid_argument);
   ActuatorSimOptions no_timeout;
   no_timeout.command_timeout_s = 0.0;
   EXPECT_THROW(ActuatorSimCore(f.model, no_timeout), std::invalid_argument);

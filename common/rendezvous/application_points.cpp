@@ -73,14 +73,18 @@ std::vector<GridPoint> window_grid(const RendezvousPoint& rdv, const OrbitWindow
 std::vector<GridPoint> uniform_grid(const RendezvousPoint& rdv, double psi_max_rad, double step_rad) {
   validate_psi(psi_max_rad, "grid");
   if (!std::isfinite(step_rad) || step_rad <= 0.0) throw std::invalid_argument("grid step must be positive");
-  const long count = long(std::floor(psi_max_rad / step_rad + 1e-9)) + 1;
+  // Aligned so that the argument of latitude of every point is a multiple of the step (ψ ≡ L_RDV mod step),
+  // with the rendezvous point itself (ψ = 0, a terminal impulse) included.
+  const double offset = std::fmod(long_argument(rdv.revolution, rdv.u_rad), step_rad);
+  const long count = psi_max_rad >= offset ? long(std::floor((psi_max_rad - offset) / step_rad + 1e-9)) + 1 : 0;
   if (count > 50'000'000L) throw std::invalid_argument("grid has too many points");
   std::vector<GridPoint> out;
-  out.reserve(std::size_t(count));
-  for (long k = 0; k < count; ++k) {
-    const double psi = std::max(0.0, psi_max_rad - double(k) * step_rad);
+  out.reserve(std::size_t(count) + 1);
+  for (long k = count - 1; k >= 0; --k) {
+    const double psi = offset + double(k) * step_rad;
     out.push_back({psi, revolution_of(rdv, psi)});
   }
+  if (out.empty() || out.back().psi_rad > 1e-12) out.push_back({0.0, rdv.revolution});
   return out;
 }
 

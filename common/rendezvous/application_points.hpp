@@ -41,7 +41,8 @@ struct GridPoint {
 // with no admissible point.
 std::vector<GridPoint> window_grid(const RendezvousPoint& rdv, const OrbitWindow& window, double step_rad);
 
-// Every point from ψ_max down to 0 at `step_rad` in ψ (ψ_max, ψ_max − step, …, ≥ 0), with their revolutions.
+// Every point of ψ ∈ [0, ψ_max] whose argument of latitude is a multiple of `step_rad`, plus ψ = 0 (the
+// rendezvous point, for a terminal impulse), by decreasing ψ, with their revolutions.
 std::vector<GridPoint> uniform_grid(const RendezvousPoint& rdv, double psi_max_rad, double step_rad);
 
 }  // namespace gnc::rendezvous

@@ -187,6 +187,176 @@ class RestrictedLp final : public Ipopt::TNLP {
   std::map<int, int> rev_row_;
 };
 
+// Euclidean phase on a few points (the support found by the LP phase and the points priced in): variables
+// (s_q, x_q) per point,
+//   min Σ s_q  s.t.  Σ A_q x_q = B (scaled rows), s_q + δ − √(‖x_q‖² + δ²) ≥ 0, 0 ≤ s_q ≤ c,
+//                    Σ_{q in rev k} s_q ≤ C.
+// The smoothed cone (δ = 1e-4 m/s) keeps the constraint gradient non-zero at x_q = 0, where the plain
+// s² ≥ ‖x‖² is degenerate; it under-estimates |Δv| by less than δ per burn, and the final purification uses
+// the exact norm.
+class ConicNlp final : public Ipopt::TNLP {
+ public:
+  static constexpr double kDelta = 1e-4;  // m/s
+
+  ConicNlp(const Problem& p, const std::vector<int>& points, const std::vector<Eigen::VectorXd>& start)
+      : p_(p), points_(points), start_(start) {
+    for (int j : points) {
+      const int rev = p.revolution_index[std::size_t(j)];
+      if (rev >= 0) {
+        auto [it, inserted] = rev_row_.try_emplace(rev, int(rev_row_.size()));
+        static_cast<void>(inserted);
+      }
+    }
+  }
+
+  Eigen::VectorXd x_final;
+  Eigen::VectorXd lambda_final;
+
+  int rev_cap_row(int rev) const {
+    const auto it = rev_row_.find(rev);
+    return it == rev_row_.end() ? -1 : p_.rows + int(points_.size()) + it->second;
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    const Index q = Index(points_.size());
+    n = q * (1 + p_.comps);
+    m = p_.rows + q + Index(rev_row_.size());
+    nnz_jac_g = q * p_.comps * p_.rows + q * (1 + p_.comps);
+    for (int j : points_) nnz_jac_g += rev_cap_row(p_.revolution_index[std::size_t(j)]) >= 0 ? 1 : 0;
+    nnz_h_lag = q * p_.comps * (p_.comps + 1) / 2;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    for (Index i = 0; i < n; ++i) {
+      const bool s = i % (1 + p_.comps) == 0;
+      x_l[i] = s ? 0.0 : -kIpoptInfinity;
+      x_u[i] = s ? p_.burn_cap : kIpoptInfinity;
+    }
+    for (int r = 0; r < p_.rows; ++r) g_l[r] = g_u[r] = p_.b_scaled[r];
+    for (Index c = p_.rows; c < p_.rows + Index(points_.size()); ++c) {
+      g_l[c] = 0.0;
+      g_u[c] = kIpoptInfinity;
+    }
+    for (Index c = p_.rows + Index(points_.size()); c < m; ++c) {
+      g_l[c] = -kIpoptInfinity;
+      g_u[c] = p_.revolution_cap;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (std::size_t q = 0; q < points_.size(); ++q) {
+      const Index base = Index(q) * (1 + p_.comps);
+      const double norm = start_[q].norm();
+      x[base] = std::min(norm * (1.0 + 1e-3) + 1e-3, p_.burn_cap);
+      for (int c = 0; c < p_.comps; ++c) x[base + 1 + c] = start_[q][c];
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = 0.0;
+    for (Index i = 0; i < n; i += 1 + p_.comps) f += x[i];
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number*, bool, Number* g) override {
+    for (Index i = 0; i < n; ++i) g[i] = i % (1 + p_.comps) == 0 ? 1.0 : 0.0;
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    for (Index c = 0; c < m; ++c) g[c] = 0.0;
+    for (std::size_t q = 0; q < points_.size(); ++q) {
+      const int j = points_[q];
+      const Index base = Index(q) * (1 + p_.comps);
+      double norm2 = 0.0;
+      for (int c = 0; c < p_.comps; ++c) {
+        const double v = x[base + 1 + c];
+        norm2 += v * v;
+        for (int r = 0; r < p_.rows; ++r) g[r] += p_.scaled(r, Eigen::Index(j) * p_.comps + c) * v;
+      }
+      g[p_.rows + Index(q)] = x[base] + kDelta - std::sqrt(norm2 + kDelta * kDelta);
+      if (const int row = rev_cap_row(p_.revolution_index[std::size_t(j)]); row >= 0) g[row] += x[base];
+    }
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* i_row, Index* j_col,
+                  Number* values) override {
+    Index e = 0;
+    auto put = [&](Index row, Index var, double v) {
+      if (values == nullptr) {
+        i_row[e] = row;
+        j_col[e] = var;
+      } else {
+        values[e] = v;
+      }
+      ++e;
+    };
+    for (std::size_t q = 0; q < points_.size(); ++q) {
+      const int j = points_[q];
+      const Index base = Index(q) * (1 + p_.comps);
+      for (int c = 0; c < p_.comps; ++c) {
+        for (int r = 0; r < p_.rows; ++r) put(r, base + 1 + c, p_.scaled(r, Eigen::Index(j) * p_.comps + c));
+      }
+      const double r = values ? smoothed_norm(x, base) : 1.0;
+      put(p_.rows + Index(q), base, 1.0);
+      for (int c = 0; c < p_.comps; ++c) put(p_.rows + Index(q), base + 1 + c, values ? -x[base + 1 + c] / r : 0.0);
+      if (const int row = rev_cap_row(p_.revolution_index[std::size_t(j)]); row >= 0) put(row, base, 1.0);
+    }
+    return e == nele;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number, Index, const Number* lambda, bool, Index nele, Index* i_row,
+              Index* j_col, Number* values) override {
+    // Hessian of −√(‖x‖² + δ²) in x: −(I / r − x xᵀ / r³), lower triangle per point.
+    Index e = 0;
+    for (std::size_t q = 0; q < points_.size(); ++q) {
+      const Index base = Index(q) * (1 + p_.comps);
+      const double r = values ? smoothed_norm(x, base) : 1.0;
+      const double l = values ? lambda[p_.rows + Index(q)] : 0.0;
+      for (int c = 0; c < p_.comps; ++c) {
+        for (int d = 0; d <= c; ++d) {
+          if (values == nullptr) {
+            i_row[e] = base + 1 + c;
+            j_col[e] = base + 1 + d;
+          } else {
+            const double xc = x[base + 1 + c];
+            const double xd = x[base + 1 + d];
+            values[e] = -l * ((c == d ? 1.0 / r : 0.0) - xc * xd / (r * r * r));
+          }
+          ++e;
+        }
+      }
+    }
+    return e == nele;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_final = Eigen::Map<const Eigen::VectorXd>(x, n);
+    lambda_final = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
+
+ private:
+  double smoothed_norm(const Number* x, Index base) const {
+    double n2 = kDelta * kDelta;
+    for (int c = 0; c < p_.comps; ++c) n2 += x[base + 1 + c] * x[base + 1 + c];
+    return std::sqrt(n2);
+  }
+
+  const Problem& p_;
+  const std::vector<int>& points_;
+  const std::vector<Eigen::VectorXd>& start_;
+  std::map<int, int> rev_row_;
+};
+
 const char* status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
@@ -344,6 +514,28 @@ void purify(const Problem& p, FixedDirections& f) {
   }
 }
 
+// Impulses with fixed directions from one vector per point (negligible ones dropped, magnitudes capped).
+FixedDirections fixed_directions(const Problem& p, const std::map<int, Eigen::VectorXd>& per_point) {
+  double largest = 0.0;
+  for (const auto& [j, v] : per_point) largest = std::max(largest, v.norm());
+  const double keep = 1e-9 * std::max(largest, 1e-3);
+  FixedDirections f;
+  std::vector<double> mags;
+  for (const auto& [j, v] : per_point) {
+    const double n = v.norm();
+    if (n <= keep) continue;
+    f.point.push_back(j);
+    f.u.push_back(v / n);
+    mags.push_back(std::min(n, p.burn_cap));
+  }
+  f.mag = Eigen::Map<const Eigen::VectorXd>(mags.data(), Eigen::Index(mags.size()));
+  f.d.resize(p.rows, Eigen::Index(mags.size()));
+  for (std::size_t i = 0; i < mags.size(); ++i) {
+    f.d.col(Eigen::Index(i)) = p.columns.middleCols(Eigen::Index(f.point[i]) * p.comps, p.comps) * f.u[i];
+  }
+  return f;
+}
+
 }  // namespace
 
 OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,
@@ -453,8 +645,11 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   OptimumResult result;
   result.grid_points = grid.size();
   constexpr double kPriceTolerance = 1e-7;
+  // With N/W components the LP phase only needs the support approximately; the conic phase finishes it.
+  const double lp_tolerance = p.comps == 1 ? kPriceTolerance : 1e-2;
   constexpr int kMaxRounds = 300;
   constexpr std::size_t kColumnsPerRound = 48;
+  constexpr std::size_t kPointsPerConicRound = 48;
   Ipopt::SmartPtr<RestrictedLp> nlp;
   for (int round = 0; round < kMaxRounds; ++round) {
     nlp = new RestrictedLp(p, cols);
@@ -477,7 +672,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
         if (const int row = nlp->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, nlp->lambda_final[row]);
       }
       const double rc = threshold - g.norm();
-      if (rc < -kPriceTolerance) candidates.push_back({rc, j});
+      if (rc < -lp_tolerance) candidates.push_back({rc, j});
     }
     std::sort(candidates.begin(), candidates.end());
     std::size_t added = 0;
@@ -512,28 +707,80 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     it->second += x[i] * col.u;
     result.interior_total_dv_mps += x[i];
   }
-  double largest = 0.0;
-  for (const auto& [j, v] : per_point) largest = std::max(largest, v.norm());
-  const double keep = 1e-9 * std::max(largest, 1e-3);
-  FixedDirections f;
-  std::vector<double> mags;
-  for (const auto& [j, v] : per_point) {
-    const double n = v.norm();
-    if (n <= keep) continue;
-    f.point.push_back(j);
-    f.u.push_back(v / n);
-    mags.push_back(std::min(n, p.burn_cap));
+  if (p.comps > 1) {
+    // Conic phase: the exact Euclidean problem on the LP's support, priced over the whole grid with its duals
+    // (a point j enters when ‖A_jᵀ y‖ > 1 + μ_rev), until no point is missing.
+    std::vector<int> pts;
+    std::vector<Eigen::VectorXd> start;
+    FixedDirections lp = fixed_directions(p, per_point);
+    if (lp.mag.size() > 0) purify(p, lp);
+    for (std::size_t i = 0; i < lp.point.size(); ++i) {
+      if (lp.mag[Eigen::Index(i)] > 0.0) {
+        pts.push_back(lp.point[i]);
+        start.push_back(lp.mag[Eigen::Index(i)] * lp.u[i]);
+      }
+    }
+    opts->SetStringValue("jac_d_constant", "no");
+    opts->SetStringValue("hessian_constant", "no");
+    if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+    bool priced_out = false;
+    Ipopt::SmartPtr<ConicNlp> conic;
+    for (int round = 0; round < kMaxRounds && !priced_out; ++round) {
+      conic = new ConicNlp(p, pts, start);
+      const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(conic);
+      result.solver_status = status_name(st);
+      if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
+        result.iterations += stats->IterationCount();
+      }
+      ++result.rounds;
+      if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) break;
+      const Eigen::VectorXd& xc = conic->x_final;
+      for (std::size_t q = 0; q < pts.size(); ++q) start[q] = xc.segment(Eigen::Index(q) * (1 + p.comps) + 1, p.comps);
+      const Eigen::VectorXd y = -conic->lambda_final.head(p.rows);
+      std::vector<char> in_support(std::size_t(p.points), 0);
+      for (int j : pts) in_support[std::size_t(j)] = 1;
+      std::vector<std::pair<double, int>> candidates;
+      for (int j = 0; j < p.points; ++j) {
+        if (in_support[std::size_t(j)]) continue;
+        double threshold = 1.0;
+        if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
+          if (const int row = conic->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, conic->lambda_final[row]);
+        }
+        const double rc =
+            threshold - (p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y).norm();
+        if (rc < -kPriceTolerance) candidates.push_back({rc, j});
+      }
+      std::sort(candidates.begin(), candidates.end());
+      if (candidates.size() > kPointsPerConicRound) candidates.resize(kPointsPerConicRound);
+      for (const auto& [rc, j] : candidates) {
+        pts.push_back(j);
+        start.push_back(Eigen::VectorXd::Zero(p.comps));
+      }
+      priced_out = candidates.empty();
+    }
+    per_point.clear();
+    result.interior_total_dv_mps = 0.0;
+    if (priced_out) {
+      for (std::size_t q = 0; q < pts.size(); ++q) {
+        per_point[pts[q]] = start[q];
+        result.interior_total_dv_mps += start[q].norm();
+      }
+    } else {
+      // The Euclidean phase did not finish: keep the LP phase's strategy (feasible, exact norm, optimal over
+      // the directions generated so far) and say so.
+      result.solver_status = "LP_Directions_Only(" + result.solver_status + ")";
+      for (std::size_t i = 0; i < lp.point.size(); ++i) {
+        if (lp.mag[Eigen::Index(i)] > 0.0) per_point[lp.point[i]] = lp.mag[Eigen::Index(i)] * lp.u[i];
+        result.interior_total_dv_mps += lp.mag[Eigen::Index(i)];
+      }
+    }
   }
-  f.mag = Eigen::Map<const Eigen::VectorXd>(mags.data(), Eigen::Index(mags.size()));
-  f.d.resize(p.rows, Eigen::Index(mags.size()));
-  for (std::size_t i = 0; i < mags.size(); ++i) {
-    f.d.col(Eigen::Index(i)) = p.columns.middleCols(Eigen::Index(f.point[i]) * p.comps, p.comps) * f.u[i];
-  }
-  if (!mags.empty()) purify(p, f);
+  FixedDirections f = fixed_directions(p, per_point);
+  if (f.mag.size() > 0) purify(p, f);
 
   Strategy s;
   std::map<int, double> rev_totals;
-  for (std::size_t i = 0; i < mags.size(); ++i) {
+  for (std::size_t i = 0; i < f.point.size(); ++i) {
     if (f.mag[Eigen::Index(i)] <= 0.0) continue;
     Maneuver m;
     m.psi_rad = grid[std::size_t(f.point[i])].psi_rad;

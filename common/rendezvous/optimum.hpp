@@ -34,8 +34,11 @@ struct OptimumOptions {
 struct OptimumResult {
   Strategy strategy;
   EquationResidual residual;
-  std::string solver_status;  // Ipopt's return status, e.g. "Solve_Succeeded"
-  bool solved = false;        // Ipopt converged (possibly to acceptable level)
+  // Ipopt's return status of the last problem ("Solve_Succeeded"), "Infeasible_Caps" (the artificial variables
+  // stayed non-zero: the caps cannot be met on this grid), "Column_Generation_Round_Limit", or
+  // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept.
+  std::string solver_status;
+  bool solved = false;  // a strategy satisfying the equations within the caps was found
   int iterations = 0;                  // Ipopt iterations, all rounds
   int rounds = 0;                      // column-generation rounds (restricted LPs solved)
   double interior_total_dv_mps = 0.0;  // F of Ipopt's last restricted LP, before purification

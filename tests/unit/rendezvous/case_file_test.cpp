@@ -43,9 +43,18 @@ TEST(rendezvous_CaseFile, SeedCasesLoad) {
   EXPECT_EQ(c3.split->form, WeightForm::lateral_in_first);
   const auto c1 = test::load_seed_case("atv_case1_coplanar.json");
   EXPECT_NEAR(c1.points[0].psi_rad, 295.87, 0.005);  // Table 1 (φ₁ corrected), from rev 1, u = 130°
-  // 72 h at 1°: ⌊n·72 h / 1°⌋ + 1 points, plus the 4 points of the case.
+  // 72 h at 1°: the points of ψ ∈ [0, n·72 h] on whole degrees of u, ψ = 0, and the 4 points of the case.
   const double span = std::sqrt(3.986004418e14 / std::pow(6378.137e3 + 350e3, 3)) * 72.0 * 3600.0;
-  EXPECT_EQ(optimum_grid(c1).size(), std::size_t(std::floor(span / (M_PI / 180.0))) + 1u + 4u);
+  const auto grid = optimum_grid(c1);
+  EXPECT_NEAR(double(grid.size()), span / (M_PI / 180.0) + 5.0, 1.0);
+  for (std::size_t i = 0; i + 4 < grid.size(); ++i) {
+    EXPECT_GE(grid[i].psi_rad, 0.0);
+    EXPECT_LE(grid[i].psi_rad, span);
+    const double u_deg = u_of(*c1.rendezvous, grid[i].psi_rad) * 180.0 / M_PI;
+    if (grid[i].psi_rad > 0.0) {
+      EXPECT_NEAR(u_deg, std::round(u_deg), 1e-6) << i;
+    }
+  }
 }
 
 TEST(rendezvous_CaseFile, MinimalCaseLoads) {

@@ -1,0 +1,69 @@
+// Benchmarks of the rendezvous planner on the seed's ATV cases (targets: ≤ 0.5 s each on 2 cores).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "rendezvous/case_file.hpp"
+#include "rendezvous/optimum.hpp"
+#include "rendezvous/search.hpp"
+
+namespace {
+
+using namespace gnc::rendezvous;
+
+RendezvousCase seed_case(const std::string& file) {
+  return load_case_file(std::string(GNC_TEST_DATA_DIR) + "/rendezvous/" + file);
+}
+
+// Search of the case's windows (2° grid) for the minimum F: every combination solved exactly.
+void BM_SearchSeedCase(benchmark::State& state, const std::string& file) {
+  const auto c = seed_case(file);
+  const LinearModel model(case_kappa(c));
+  const auto windows = search_windows(c);
+  double f = 0.0;
+  for (auto _ : state) {
+    const auto r = search_min_total_dv(model, windows, c.b);
+    f = r.best.strategy.total_dv_mps();
+    state.counters["combinations"] = double(r.combinations_evaluated);
+    benchmark::DoNotOptimize(f);
+  }
+  state.counters["F_mps"] = f;
+}
+
+// Constrained optimum over the 72 h before rendezvous at a 1° grid (≈ 16 600 points), optionally capped.
+void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double cap_mps) {
+  const auto c = seed_case(file);
+  const LinearModel model(case_kappa(c));
+  const auto grid = optimum_grid(c);
+  OptimumOptions o;
+  o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
+  if (cap_mps > 0.0) o.cap_per_burn_mps = cap_mps;
+  double f = 0.0;
+  for (auto _ : state) {
+    const auto r = constrained_optimum(model, grid, c.b, o);
+    if (!r.solved) state.SkipWithError(r.solver_status.c_str());
+    f = r.strategy.total_dv_mps();
+    state.counters["rounds"] = r.rounds;
+    state.counters["ipopt_iterations"] = r.iterations;
+    benchmark::DoNotOptimize(f);
+  }
+  state.counters["F_mps"] = f;
+  state.counters["grid_points"] = double(grid.size());
+}
+
+BENCHMARK_CAPTURE(BM_SearchSeedCase, case1, std::string("atv_case1_coplanar.json"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SearchSeedCase, case2, std::string("atv_case2_coplanar.json"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SearchSeedCase, case3, std::string("atv_case3_noncoplanar.json"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_uncapped, std::string("atv_case2_coplanar.json"), 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75, std::string("atv_case2_coplanar.json"), 75.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case1_cap_40, std::string("atv_case1_coplanar.json"), 40.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_uncapped, std::string("atv_case3_noncoplanar.json"), 0.0)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -137,8 +137,10 @@ std::string line(const gnc::SsvAlarm& a) {
   std::string out = stamp(a.header().stamp().t_s()) + (a.predicted() ? " PREDICTED ALARM " : " ALARM  ") + alarm_state_name(a.state()) +
                     "  " + a.alarm_id().to_string() + "  SSV " + alarm_kind_name(a.kind()) + ": ";
   if (a.kind() == gnc::ALARM_RATE)
-    out += "20-min sunlit average " + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) + " deg/min (window " +
-           fmt("%.0f", a.window_start_t_s()) + "-" + fmt("%.0f", a.window_end_t_s()) + " s)";
+    out += "20-min sunlit average " + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) + " deg/min" +
+           (a.window_end_t_s() > a.window_start_t_s()
+                ? " (window " + fmt("%.0f", a.window_start_t_s()) + "-" + fmt("%.0f", a.window_end_t_s()) + " s)"
+                : std::string(a.predicted() ? " (along the plan)" : ""));
   else
     out += "dwell " + fmt("%.1f", a.value()) + " >= " + fmt("%.1f", a.threshold()) + " min in one 16.7 deg cone";
   return out;

@@ -96,7 +96,6 @@ struct WatchOptions {
 int run_watch(const Common& c, const WatchOptions& w) {
   bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch"});
   const bool all = !w.alarms && !w.status && !w.attitude && !w.health;
-  std::optional<std::uint64_t> last_status_tick;
   double next_status_t = -1e300, next_att_t = -1e300;
   std::map<std::string, std::string> last_alarm_state;
   ground::Handlers h;
@@ -108,24 +107,31 @@ int run_watch(const Common& c, const WatchOptions& w) {
     last_alarm_state[key] = state;
     if (all || w.alarms) print(c, ground::to_json(a), ground::line(a));
   };
+  // A gap is thermal/status going silent while the clock still runs (attitude/state keeps coming): a slow
+  // console reader may drop single volatile samples, so counting missing ticks would cry wolf.
+  auto last_status_wall = clock_type::now();
+  auto last_attitude_wall = clock_type::time_point{};
+  double last_status_t = 0.0;
+  bool status_seen = false, gap_open = false;
   h.status = [&](const gnc::ThermalStatus& s) {
-    const auto tick = s.header().stamp().tick();
-    if (last_status_tick && tick > *last_status_tick + 1) {
-      const double gap_s = static_cast<double>(tick - *last_status_tick - 1) / 10.0;
-      nlohmann::json j{{"event", "gap"}, {"topic", "thermal/status"}, {"t_s", s.header().stamp().t_s()},
-                       {"missing_ticks", tick - *last_status_tick - 1}};
-      print(c, j, ground::stamp(s.header().stamp().t_s()) + " GAP    thermal/status: " + std::to_string(tick - *last_status_tick - 1) +
-                      " ticks missing (~" + std::to_string(static_cast<int>(gap_s)) + " s at 10 Hz) before this one");
+    const double t = s.header().stamp().t_s();
+    if (gap_open) {
+      gap_open = false;
+      nlohmann::json j{{"event", "resumed"}, {"topic", "thermal/status"}, {"t_s", t}, {"gap_sim_s", t - last_status_t}};
+      print(c, j, ground::stamp(t) + " RESUMED thermal/status after a gap of " + std::to_string(static_cast<int>(t - last_status_t)) +
+                      " sim s (no SSV monitoring from t=" + std::to_string(static_cast<int>(last_status_t)) + " s)");
     }
-    last_status_tick = tick;
-    if ((all || w.status) && s.header().stamp().t_s() >= next_status_t) {
-      next_status_t = s.header().stamp().t_s() + w.every_s;
+    status_seen = true;
+    last_status_wall = clock_type::now();
+    last_status_t = t;
+    if ((all || w.status) && t >= next_status_t) {
+      next_status_t = t + w.every_s;
       print(c, ground::to_json(s), ground::line(s));
     }
   };
-  if (all || w.attitude)
-    h.attitude = [&](const gnc::AttitudeState& s) {
-      if (s.header().stamp().t_s() < next_att_t) return;
+  h.attitude = [&](const gnc::AttitudeState& s) {
+      last_attitude_wall = clock_type::now();
+      if (!(all || w.attitude) || s.header().stamp().t_s() < next_att_t) return;
       next_att_t = s.header().stamp().t_s() + w.every_s;
       print(c, ground::to_json(s), ground::line(s));
     };
@@ -139,6 +145,13 @@ int run_watch(const Common& c, const WatchOptions& w) {
   const auto start = clock_type::now();
   while (!bus::shutdown_requested()) {
     client.pump(std::chrono::milliseconds(50));
+    const auto now = clock_type::now();
+    if (status_seen && !gap_open && now - last_status_wall > std::chrono::milliseconds(1500) &&
+        now - last_attitude_wall < std::chrono::milliseconds(1000)) {
+      gap_open = true;
+      nlohmann::json j{{"event", "gap"}, {"topic", "thermal/status"}, {"last_t_s", last_status_t}};
+      print(c, j, ground::stamp(last_status_t) + " GAP    thermal/status silent while the clock runs (last status at this time)");
+    }
     if (w.duration_s > 0 && clock_type::now() - start > std::chrono::duration<double>(w.duration_s)) break;
   }
   return 0;

@@ -126,6 +126,30 @@ nlohmann::json to_json(const gnc::AttitudeState& s) {
           {"attitude_error_deg", s.attitude_error_deg()}};
 }
 
+nlohmann::json to_json(const gnc::AttitudeCommand& c) {
+  const auto& q = c.q_B_I();
+  return {{"event", "command"}, {"t_s", c.header().stamp().t_s()}, {"tick", c.header().stamp().tick()},
+          {"command_id", c.command_id().to_string()}, {"mode", c.mode() == gnc::COMMAND_MANEUVER ? "MANEUVER" : "HOLD"},
+          {"streaming", c.streaming()}, {"q_B_I", {q.w(), q.x(), q.y(), q.z()}}, {"w_B", vec(c.w_B())},
+          {"w_dot_B", vec(c.w_dot_B())}, {"tau_ff_B", vec(c.tau_ff_B())}};
+}
+
+nlohmann::json to_json(const gnc::EphemerisState& e) {
+  const auto& q = e.q_L_I();
+  return {{"event", "ephemeris"}, {"t_s", e.header().stamp().t_s()}, {"tick", e.header().stamp().tick()},
+          {"time_scale", e.time_scale()}, {"r_I", vec(e.r_I())}, {"v_I", vec(e.v_I())}, {"q_L_I", {q.w(), q.x(), q.y(), q.z()}},
+          {"sun_I", vec(e.sun_I())}, {"beta_deg", e.beta_deg()}, {"sunlit", e.sunlit()},
+          {"orbit_angle_from_noon_deg", e.orbit_angle_from_noon_deg()}, {"orbit_noon_t_s", e.orbit_noon_t_s()},
+          {"has_eclipse", e.has_eclipse()}, {"eclipse_entry_t_s", e.eclipse_entry_t_s()}, {"eclipse_exit_t_s", e.eclipse_exit_t_s()}};
+}
+
+nlohmann::json to_json(const gnc::GroundCommand& c) {
+  return {{"event", "ground_command"}, {"command_id", c.command_id().to_string()}, {"kind", static_cast<int>(c.kind())},
+          {"from", c.from_attitude().to_string()}, {"to", c.to_attitude().to_string()}, {"algorithm", c.algorithm().to_string()},
+          {"duration_min", c.duration_min()}, {"start", c.start().to_string()}, {"alarm_id", c.alarm_id().to_string()},
+          {"ack_all", c.ack_all()}, {"time_scale", c.time_scale()}};
+}
+
 std::string line(const gnc::CommandAck& a) {
   std::string out = stamp(a.header().stamp().t_s()) + " ACK    " + a.command_id().to_string() + "  " + ack_state_name(a.state()) +
                     "  (" + a.header().source().to_string() + ")";

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gnc_attitude.h"
+#include "gnc_ephemeris.h"
 #include "gnc_ground.h"
 #include "gnc_health.h"
 #include "gnc_plan.h"
@@ -23,6 +24,9 @@ nlohmann::json to_json(const gnc::ThermalStatus& status);
 nlohmann::json to_json(const gnc::ManeuverPlan& plan, bool with_samples);
 nlohmann::json to_json(const gnc::ServiceHealth& health);
 nlohmann::json to_json(const gnc::AttitudeState& state);
+nlohmann::json to_json(const gnc::AttitudeCommand& command);
+nlohmann::json to_json(const gnc::EphemerisState& state);
+nlohmann::json to_json(const gnc::GroundCommand& command);
 
 std::string line(const gnc::CommandAck& ack);
 std::string line(const gnc::SsvAlarm& alarm);

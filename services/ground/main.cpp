@@ -12,6 +12,7 @@
 
 #include "bus/bus.hpp"
 #include "bus/shutdown.hpp"
+#include "echo.hpp"
 #include "format.hpp"
 #include "ground_client.hpp"
 
@@ -247,6 +248,13 @@ int main(int argc, char** argv) {
   add_common(alarms);
   alarms->add_option("--listen-s", listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
 
+  ground::EchoOptions echo_options;
+  auto* echo = app.add_subcommand("echo", "Print a topic's samples as they arrive (one JSON object per line)");
+  add_common(echo);
+  echo->add_option("topic", echo_options.topic, "Topic name, e.g. attitude/state")->required();
+  echo->add_option("--count", echo_options.count, "Stop after N samples")->check(CLI::Range(0L, 1000000000L));
+  echo->add_option("--duration-s", echo_options.duration_s, "Stop after this many wall seconds")->check(CLI::Range(0.0, 1e6));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -291,6 +299,12 @@ int main(int argc, char** argv) {
     }
     if (*watch) return run_watch(c, w);
     if (*plans) return run_listing(c, true, listen_s);
+    if (*echo) {
+      echo_options.domain = c.domain;
+      echo_options.profiles = c.profiles;
+      echo_options.json = c.json;
+      return ground::echo_topic(echo_options);
+    }
     if (*alarms) return run_listing(c, false, listen_s);
   } catch (const std::length_error& e) {
     std::cerr << "gnc-ground: error: " << e.what() << '\n';

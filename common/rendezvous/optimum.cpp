@@ -621,11 +621,21 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   };
   const int stride = std::max(1, p.points / 150);
   for (int j = 0; j < p.points; j += stride) {
+    // ± each axis, and with several components also the ± diagonals of each pair of axes.
     for (int c = 0; c < p.comps; ++c) {
       Eigen::VectorXd u = Eigen::VectorXd::Zero(p.comps);
       u[c] = 1.0;
       add_column(j, u);
       add_column(j, -u);
+      for (int d = c + 1; d < p.comps; ++d) {
+        for (double sign : {1.0, -1.0}) {
+          Eigen::VectorXd w = Eigen::VectorXd::Zero(p.comps);
+          w[c] = std::sqrt(0.5);
+          w[d] = sign * std::sqrt(0.5);
+          add_column(j, w);
+          add_column(j, -w);
+        }
+      }
     }
   }
 
@@ -645,6 +655,9 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   OptimumResult result;
   result.grid_points = grid.size();
   constexpr double kPriceTolerance = 1e-7;
+  constexpr double kConicPriceTolerance = 1e-5;
+
+  
   // With N/W components the LP phase only needs the support approximately; the conic phase finishes it.
   const double lp_tolerance = p.comps == 1 ? kPriceTolerance : 1e-2;
   constexpr int kMaxRounds = 300;
@@ -748,7 +761,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
         }
         const double rc =
             threshold - (p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y).norm();
-        if (rc < -kPriceTolerance) candidates.push_back({rc, j});
+        if (rc < -kConicPriceTolerance) candidates.push_back({rc, j});
       }
       std::sort(candidates.begin(), candidates.end());
       if (candidates.size() > kPointsPerConicRound) candidates.resize(kPointsPerConicRound);

@@ -11,7 +11,9 @@
 // until no reduced cost is negative: then the restricted optimum is the optimum of the full grid problem,
 // Euclidean norm included. The LP solution is finally purified to a vertex with the burn directions fixed
 // (never increasing F) and its free magnitudes re-solved from the equations, so that the strategy has few
-// impulses and satisfies the equations to round-off.
+// impulses and satisfies the equations to round-off. Pricing tolerances: 1e-7 of the unit price for the LP,
+// 1e-5 in the Euclidean phase (its smoothed cone makes the duals that much less sharp), i.e. F within about
+// 1e-5 · F of the grid optimum.
 #include <optional>
 #include <string>
 #include <vector>

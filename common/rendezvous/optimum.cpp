@@ -514,6 +514,27 @@ void purify(const Problem& p, FixedDirections& f) {
   }
 }
 
+// Grid points whose reduced cost is below −tolerance and a local minimum along the grid (the peaks of the
+// primer-vector norm), most negative first; if the local minima are all above −tolerance, every violating
+// point instead.
+std::vector<std::pair<double, int>> most_negative_local_minima(const std::vector<double>& rc, double tolerance) {
+  std::vector<std::pair<double, int>> out;
+  const std::size_t n = rc.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!(rc[j] < -tolerance)) continue;
+    const bool left = j == 0 || rc[j] <= rc[j - 1];
+    const bool right = j + 1 == n || rc[j] <= rc[j + 1];
+    if (left && right) out.push_back({rc[j], int(j)});
+  }
+  if (out.empty()) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (rc[j] < -tolerance) out.push_back({rc[j], int(j)});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 // Impulses with fixed directions from one vector per point (negligible ones dropped, magnitudes capped).
 FixedDirections fixed_directions(const Problem& p, const std::map<int, Eigen::VectorXd>& per_point) {
   double largest = 0.0;
@@ -676,7 +697,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     // Duals (Ipopt: ∇f + ∇g λ − z = 0, so the price of the equality rows is y = −λ; inequality rows at their
     // upper bound carry λ ≥ 0).
     const Eigen::VectorXd y = -nlp->lambda_final.head(p.rows);
-    std::vector<std::pair<double, int>> candidates;
+    std::vector<double> reduced(std::size_t(p.points), 0.0);
     for (int j = 0; j < p.points; ++j) {
       const Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
       double threshold = 1.0;
@@ -684,10 +705,9 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
       if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
         if (const int row = nlp->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, nlp->lambda_final[row]);
       }
-      const double rc = threshold - g.norm();
-      if (rc < -lp_tolerance) candidates.push_back({rc, j});
+      reduced[std::size_t(j)] = threshold - g.norm();
     }
-    std::sort(candidates.begin(), candidates.end());
+    const auto candidates = most_negative_local_minima(reduced, lp_tolerance);
     std::size_t added = 0;
     for (const auto& [rc, j] : candidates) {
       if (added >= kColumnsPerRound) break;
@@ -752,18 +772,17 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
       const Eigen::VectorXd y = -conic->lambda_final.head(p.rows);
       std::vector<char> in_support(std::size_t(p.points), 0);
       for (int j : pts) in_support[std::size_t(j)] = 1;
-      std::vector<std::pair<double, int>> candidates;
+      std::vector<double> reduced(std::size_t(p.points), 0.0);
       for (int j = 0; j < p.points; ++j) {
         if (in_support[std::size_t(j)]) continue;
         double threshold = 1.0;
         if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
           if (const int row = conic->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, conic->lambda_final[row]);
         }
-        const double rc =
+        reduced[std::size_t(j)] =
             threshold - (p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y).norm();
-        if (rc < -kConicPriceTolerance) candidates.push_back({rc, j});
       }
-      std::sort(candidates.begin(), candidates.end());
+      auto candidates = most_negative_local_minima(reduced, kConicPriceTolerance);
       if (candidates.size() > kPointsPerConicRound) candidates.resize(kPointsPerConicRound);
       for (const auto& [rc, j] : candidates) {
         pts.push_back(j);

@@ -112,6 +112,31 @@ TEST(rendezvous_Optimum, RevolutionCapIsRespected) {
   EXPECT_GE(r.strategy.total_dv_mps(), lower_bound(p.c.b).total_mps - kSlackMps);
 }
 
+// Tight caps spread the correction over many small burns; the cost can only rise above the uncapped optimum.
+TEST(rendezvous_Optimum, TightCapsAreRespectedAndNeverBeatTheUncappedOptimum) {
+  auto p = prepare("atv_case2_coplanar.json");
+  const auto free = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  p.options.cap_per_burn_mps = 10.0;
+  p.options.cap_per_revolution_mps = 25.0;
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  ASSERT_TRUE(r.solved) << r.solver_status;
+  check_caps(r, p.options, p.grid);
+  EXPECT_GE(r.strategy.total_dv_mps(), free.strategy.total_dv_mps() - kSlackMps);
+  EXPECT_GE(r.strategy.maneuvers.size(), 20u);  // ≥ 197.3 m/s in burns of ≤ 10 m/s
+  EXPECT_LE(r.residual.relative, 1e-9);
+}
+
+// 5 m/s per revolution over 46 revolutions passes the lower-bound pre-check (230 m/s ≥ 197.3 m/s) but the
+// phase equation needs most of the Δa change early: infeasible, reported rather than returned.
+TEST(rendezvous_Optimum, InfeasibleCapsAreReported) {
+  auto p = prepare("atv_case2_coplanar.json");
+  p.options.cap_per_revolution_mps = 5.0;
+  const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.solver_status, "Infeasible_Caps");
+  EXPECT_TRUE(r.strategy.maneuvers.empty());
+}
+
 TEST(rendezvous_Optimum, RejectsBadInputs) {
   const auto p = prepare("atv_case2_coplanar.json");
   OptimumOptions o = p.options;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <limits>
 
+#include "rendezvous/bounds.hpp"
 #include "rendezvous/search.hpp"
 #include "seed_cases.hpp"
 
@@ -64,6 +65,22 @@ TEST(rendezvous_Search, MatchesBruteForceOverSolveStrategy) {
   const auto r = search_min_total_dv(model, windows, b);
   EXPECT_EQ(r.combinations_evaluated, 81u);
   EXPECT_NEAR(r.best.strategy.total_dv_mps(), best, 1e-9 * best);
+}
+
+// Coplanar with radial components: two T+N windows make a square 4 × 4 system; the result satisfies the
+// equations, never costs less than the lower bound, and uses its radial components.
+TEST(rendezvous_Search, TangentialAndRadialWindows) {
+  const auto c = load_seed_case("atv_case2_coplanar.json");
+  const LinearModel model(case_kappa(c));
+  const Components tn{true, true, false};
+  SearchWindow first{{}, tn};
+  SearchWindow last{{}, tn};
+  for (int k = 0; k < 60; ++k) first.psi_candidates_rad.push_back(286.0 + 0.05 * k);
+  for (int k = 0; k < 60; ++k) last.psi_candidates_rad.push_back(0.1 + 0.05 * k);
+  const auto r = search_min_total_dv(model, {first, last}, c.b);
+  EXPECT_LE(r.best.residual.relative, 1e-9);
+  EXPECT_GE(r.best.strategy.total_dv_mps(), lower_bound(c.b).total_mps - 1e-9);
+  EXPECT_NE(r.best.strategy.maneuvers.front().n_mps, 0.0);
 }
 
 TEST(rendezvous_Search, RejectsBadWindows) {

@@ -16,6 +16,6 @@ target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgCo
 gnc_warnings(gnc_rendezvous)
 
 # Case files (JSON): the only part that reads files, used by the CLI and the tests.
-add_library(gnc_rendezvous_case STATIC case_file.cpp)
+add_library(gnc_rendezvous_case STATIC case_file.cpp case_planner.cpp)
 target_link_libraries(gnc_rendezvous_case PUBLIC gnc_rendezvous nlohmann_json::nlohmann_json)
 gnc_warnings(gnc_rendezvous_case)

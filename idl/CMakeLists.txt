@@ -11,6 +11,7 @@ set(GNC_IDL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/gnc_ground.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/gnc_plan.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/gnc_health.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnc_rendezvous.idl
 )
 
 set(GNC_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)

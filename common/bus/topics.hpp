@@ -19,5 +19,7 @@ inline constexpr TopicSpec kGroundCommand{"ground/command", "ground_command"};
 inline constexpr TopicSpec kGroundAck{"ground/ack", "ground_ack"};
 inline constexpr TopicSpec kPlanManeuver{"plan/maneuver", "plan_maneuver"};
 inline constexpr TopicSpec kSystemHealth{"system/health", "system_health"};
+inline constexpr TopicSpec kRendezvousRequest{"rendezvous/request", "rendezvous_request"};
+inline constexpr TopicSpec kRendezvousStrategy{"rendezvous/strategy", "rendezvous_strategy"};
 
 }  // namespace gnc::bus

@@ -1,0 +1,227 @@
+#include "rendezvous_planner_service.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "bus/convert.hpp"
+#include "bus/shutdown.hpp"
+#include "rendezvous/case_file.hpp"
+#include "rendezvous/case_planner.hpp"
+
+namespace gnc::services {
+namespace {
+
+namespace rdv = gnc::rendezvous;
+
+constexpr const char* kService = "gnc-rendezvous-planner";
+constexpr std::size_t kReasonBound = 200;
+constexpr std::size_t kResultJsonBound = 32768;
+constexpr std::size_t kManeuverBound = 64;
+
+// A bad request: REJECTED with this one-line reason.
+struct Rejected : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string one_line(std::string text) {
+  for (char& ch : text) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  if (text.size() > kReasonBound) text = text.substr(0, kReasonBound - 3) + "...";
+  return text;
+}
+
+rdv::CasePlanOptions options_of(const gnc::RendezvousRequest& r) {
+  rdv::CasePlanOptions o;
+  if (!std::isfinite(r.split_alpha()) || !std::isfinite(r.cap_mps()) || !std::isfinite(r.cap_rev_mps())) {
+    throw Rejected("request: split_alpha, cap_mps and cap_rev_mps must be finite");
+  }
+  if (r.split_alpha() >= 0.0) {
+    if (r.split_alpha() > 1.0) throw Rejected("request: split_alpha must be within [0, 1] (< 0: no split)");
+    o.split_alpha = r.split_alpha();
+  }
+  o.optimal = r.optimal();
+  if (r.cap_mps() > 0.0) o.cap_per_burn_mps = r.cap_mps();
+  if (r.cap_rev_mps() > 0.0) o.cap_per_revolution_mps = r.cap_rev_mps();
+  if ((o.cap_per_burn_mps || o.cap_per_revolution_mps) && !o.optimal) {
+    throw Rejected("request: cap_mps and cap_rev_mps need optimal");
+  }
+  if (o.optimal && o.split_alpha) throw Rejected("request: split and optimal are exclusive");
+  o.kappa = r.kappa().to_string();
+  return o;
+}
+
+}  // namespace
+
+gnc::RendezvousStrategy plan_request(const gnc::RendezvousRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  gnc::RendezvousStrategy s;
+  s.request_id(request.request_id());
+  s.status("OK");
+  s.miss_km(-1.0);
+  try {
+    const rdv::CasePlanOptions options = options_of(request);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(request.case_json().to_string());
+    } catch (const nlohmann::json::parse_error& e) {
+      throw Rejected(std::string("case_json: not valid JSON (") + e.what() + ")");
+    }
+    rdv::CasePlanResult r;
+    try {
+      const rdv::RendezvousCase c = rdv::parse_case(j, "case_json");
+      r = rdv::plan_case(c, options);
+    } catch (const rdv::CaseFileError& e) {
+      const std::string what = e.what();
+      // No strategy within the caps is a failure of the request, not a malformed one.
+      if (what.find("optimum: no solution") != std::string::npos) {
+        s.status("FAILED");
+        s.reason(one_line(what));
+        return s;
+      }
+      throw Rejected(what);
+    }
+    s.method(r.method.substr(0, 16));
+    s.kappa(r.kappa);
+    s.total_dv_mps(r.chosen.total_dv_mps());
+    s.max_burn_mps(r.chosen.max_burn_mps());
+    s.residual_mps(r.residual.max_abs_mps);
+    if (r.propagation) s.miss_km(r.propagation->miss_distance_m / 1e3);
+    s.lower_bound_mps(r.lower_bound.total_mps);
+    s.maneuver_count(static_cast<std::uint32_t>(r.chosen.maneuvers.size()));
+    std::vector<gnc::RendezvousManeuver> maneuvers;
+    for (const auto& m : r.chosen.maneuvers) {
+      if (maneuvers.size() == kManeuverBound) break;
+      gnc::RendezvousManeuver w;
+      w.psi_rad(m.psi_rad);
+      w.T_mps(m.t_mps);
+      w.N_mps(m.n_mps);
+      w.W_mps(m.w_mps);
+      maneuvers.push_back(w);
+    }
+    s.maneuvers(maneuvers);
+    nlohmann::json out = rdv::case_plan_json(r);
+    out["request_id"] = request.request_id().to_string();
+    const std::string text = out.dump();
+    std::string reason;
+    if (text.size() <= kResultJsonBound) {
+      s.result_json(text);
+    } else {
+      reason = "result_json omitted (" + std::to_string(text.size()) + " bytes > 32768)";
+    }
+    if (r.chosen.maneuvers.size() > kManeuverBound) {
+      reason += (reason.empty() ? "" : "; ") + std::to_string(r.chosen.maneuvers.size()) +
+                " maneuvers, the first 64 on the wire";
+    }
+    s.reason(one_line(reason));
+  } catch (const Rejected& e) {
+    s.status("REJECTED");
+    s.reason(one_line(e.what()));
+  } catch (const std::exception& e) {
+    s.status("FAILED");
+    s.reason(one_line(std::string("internal error: ") + e.what()));
+  }
+  s.compute_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return s;
+}
+
+RendezvousPlannerService::RendezvousPlannerService(bus::Bus& bus) : bus_(bus) {
+  health_ = std::make_unique<bus::HealthReporter>(bus_, kService);
+  strategy_writer_ =
+      std::make_unique<bus::Writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>>(bus_, bus::kRendezvousStrategy);
+  request_reader_ = std::make_unique<bus::Reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>>(
+      bus_, bus::kRendezvousRequest,
+      [this](const gnc::RendezvousRequest& r, const auto&) { events_.post([this, r] { on_request(r); }); });
+  worker_ = std::thread([this] { worker_loop(); });
+}
+
+RendezvousPlannerService::~RendezvousPlannerService() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  work_ready_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void RendezvousPlannerService::on_request(const gnc::RendezvousRequest& r) {
+  ++counters_.samples_in;
+  const std::string id = r.request_id().to_string();
+  if (id.empty()) {
+    ++counters_.commands_rejected;
+    log_.warn("request without request_id ignored");
+    return;
+  }
+  if (!seen_requests_.insert(id).second) return;  // a repeat: its strategy is on the durable topic
+  log_.info("request " + id + " (" + std::to_string(r.case_json().size()) + " bytes of case)");
+  {
+    std::lock_guard lock(mutex_);
+    pending_.push_back(r);
+  }
+  work_ready_.notify_one();
+}
+
+void RendezvousPlannerService::worker_loop() {
+  for (;;) {
+    gnc::RendezvousRequest request;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [this] { return stopping_ || !pending_.empty(); });
+      if (stopping_) return;
+      request = std::move(pending_.front());
+      pending_.pop_front();
+      busy_with_ = request.request_id().to_string();
+    }
+    gnc::RendezvousStrategy s = plan_request(request);
+    {
+      std::lock_guard lock(mutex_);
+      busy_with_.clear();
+    }
+    events_.post([this, s] { on_result(s); });
+  }
+}
+
+void RendezvousPlannerService::on_result(gnc::RendezvousStrategy s) {
+  const std::string id = s.request_id().to_string();
+  const std::string status = s.status().to_string();
+  s.header(bus::make_header(kService, ++seq_, 0.0, 0));
+  if (status == "OK") {
+    ++counters_.commands_accepted;
+    log_.info("request " + id + ": OK, F " + std::to_string(s.total_dv_mps()) + " m/s (" + s.method().to_string() +
+              ", " + std::to_string(s.compute_s()) + " s)");
+  } else {
+    ++counters_.commands_rejected;
+    log_.warn("request " + id + ": " + status + ": " + s.reason().to_string());
+  }
+  if (strategy_writer_->write(s)) {
+    ++counters_.samples_out;
+  } else {
+    ++counters_.errors;
+    log_.error("request " + id + ": cannot write rendezvous/strategy");
+  }
+}
+
+int RendezvousPlannerService::run() {
+  log_.info("domain " + std::to_string(bus_.domain_id()) + ", waiting for rendezvous/request");
+  while (!bus::shutdown_requested()) {
+    events_.run_for(std::chrono::milliseconds(50));
+    std::string busy;
+    std::size_t queued = 0;
+    {
+      std::lock_guard lock(mutex_);
+      busy = busy_with_;
+      queued = pending_.size();
+    }
+    const std::string detail = busy.empty() ? "idle" : "computing " + busy + (queued ? " (+" + std::to_string(queued) + " queued)" : "");
+    health_->update("RUNNING", 0.0, counters_, detail);
+  }
+  log_.info("shutting down");
+  return 0;
+}
+
+}  // namespace gnc::services

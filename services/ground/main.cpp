@@ -15,6 +15,7 @@
 #include "echo.hpp"
 #include "format.hpp"
 #include "ground_client.hpp"
+#include "rendezvous_command.hpp"
 
 namespace {
 
@@ -254,6 +255,9 @@ int main(int argc, char** argv) {
   echo->add_option("topic", echo_options.topic, "Topic name, e.g. attitude/state")->required();
   echo->add_option("--count", echo_options.count, "Stop after N samples")->check(CLI::Range(0L, 1000000000L));
   echo->add_option("--duration-s", echo_options.duration_s, "Stop after this many wall seconds")->check(CLI::Range(0.0, 1e6));
+  ground::RendezvousOptions rendezvous_options;
+  auto* rendezvous = ground::add_rendezvous_subcommand(app, rendezvous_options);
+  add_common(rendezvous);
 
   try {
     app.parse(argc, argv);
@@ -306,6 +310,13 @@ int main(int argc, char** argv) {
       return ground::echo_topic(echo_options);
     }
     if (*alarms) return run_listing(c, false, listen_s);
+    if (*rendezvous) {
+      rendezvous_options.domain = c.domain;
+      rendezvous_options.profiles = c.profiles;
+      rendezvous_options.json = c.json;
+      rendezvous_options.timeout_s = c.timeout_s;
+      return ground::run_rendezvous(rendezvous_options);
+    }
   } catch (const std::length_error& e) {
     std::cerr << "gnc-ground: error: " << e.what() << '\n';
     return 2;

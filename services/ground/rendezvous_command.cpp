@@ -1,0 +1,199 @@
+#include "rendezvous_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "bus/bus.hpp"
+#include "bus/convert.hpp"
+#include "bus/shutdown.hpp"
+#include "bus/topics.hpp"
+#include "ground_client.hpp"
+#include "gnc_rendezvousPubSubTypes.h"
+
+namespace gnc::ground {
+namespace {
+
+constexpr std::size_t kCaseJsonBound = 16384;
+
+std::string fixed3(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+nlohmann::json fields_json(const gnc::RendezvousStrategy& s) {
+  nlohmann::json maneuvers = nlohmann::json::array();
+  for (const auto& m : s.maneuvers()) {
+    maneuvers.push_back({{"psi_rad", m.psi_rad()}, {"T_mps", m.T_mps()}, {"N_mps", m.N_mps()}, {"W_mps", m.W_mps()}});
+  }
+  return {{"request_id", s.request_id().to_string()},
+          {"status", s.status().to_string()},
+          {"reason", s.reason().to_string()},
+          {"method", s.method().to_string()},
+          {"kappa", s.kappa()},
+          {"total_dv_mps", s.total_dv_mps()},
+          {"max_burn_mps", s.max_burn_mps()},
+          {"residual_mps", s.residual_mps()},
+          {"miss_km", s.miss_km()},
+          {"lower_bound_mps", s.lower_bound_mps()},
+          {"compute_s", s.compute_s()},
+          {"maneuver_count", s.maneuver_count()},
+          {"maneuvers", maneuvers}};
+}
+
+void print_json(const gnc::RendezvousStrategy& s) {
+  const std::string status = s.status().to_string();
+  if (status == "OK" && s.result_json().size() > 0) {
+    nlohmann::json j = nlohmann::json::parse(s.result_json().to_string(), nullptr, false);
+    if (!j.is_discarded()) {
+      j["status"] = status;
+      j["compute_s"] = s.compute_s();
+      std::cout << j.dump() << std::endl;
+      return;
+    }
+  }
+  std::cout << fields_json(s).dump() << std::endl;
+}
+
+void print_table(const gnc::RendezvousStrategy& s) {
+  const std::string status = s.status().to_string();
+  std::cout << "Rendezvous strategy " << s.request_id().to_string() << ": " << status << '\n';
+  if (status != "OK") {
+    std::cout << "  reason                    " << s.reason().to_string() << '\n';
+    return;
+  }
+  std::cout << "  method                    " << s.method().to_string() << '\n'
+            << "  kappa (J2 factor)         " << s.kappa() << '\n'
+            << "  total dv F (seed eq. 3)   " << fixed3(s.total_dv_mps()) << " m/s\n"
+            << "  largest burn              " << fixed3(s.max_burn_mps()) << " m/s\n"
+            << "  lower bound               " << fixed3(s.lower_bound_mps()) << " m/s\n"
+            << "  equation residual         " << s.residual_mps() << " m/s (max row)\n";
+  if (s.miss_km() >= 0.0) std::cout << "  propagated miss           " << fixed3(s.miss_km()) << " km\n";
+  std::cout << "  computed in               " << fixed3(s.compute_s()) << " s\n";
+  if (s.reason().size() > 0) std::cout << "  note                      " << s.reason().to_string() << '\n';
+  std::cout << '\n';
+  std::printf("%4s %10s %10s %10s %10s %10s\n", "#", "psi (rad)", "T (m/s)", "N (m/s)", "W (m/s)", "|dv| (m/s)");
+  int i = 0;
+  for (const auto& m : s.maneuvers()) {
+    const double dv = std::sqrt(m.T_mps() * m.T_mps() + m.N_mps() * m.N_mps() + m.W_mps() * m.W_mps());
+    std::printf("%4d %10.3f %10.3f %10.3f %10.3f %10.3f\n", ++i, m.psi_rad(), m.T_mps(), m.N_mps(), m.W_mps(), dv);
+  }
+  std::fflush(stdout);
+  if (s.maneuver_count() > s.maneuvers().size()) {
+    std::cout << "  (" << s.maneuver_count() << " maneuvers in all: see --json)\n";
+  }
+}
+
+}  // namespace
+
+CLI::App* add_rendezvous_subcommand(CLI::App& app, RendezvousOptions& o) {
+  auto* sub = app.add_subcommand("rendezvous", "Plan a rendezvous case with gnc-rendezvous-planner (seed 002)");
+  sub->add_option("--case", o.case_path, "Rendezvous case file (JSON, docs/rendezvous-case-format.md)")->required();
+  auto* split = sub->add_option("--split", o.split_alpha, "Split the first maneuver with weight alpha")
+                    ->check(CLI::Range(0.0, 1.0));
+  auto* optimal = sub->add_flag("--optimal", o.optimal, "Constrained optimum over the case's grid");
+  split->excludes(optimal);
+  sub->add_option("--cap-mps", o.cap_mps, "Cap on each burn for --optimal (m/s)")->check(CLI::Range(1e-6, 1e5))->needs(optimal);
+  sub->add_option("--cap-rev-mps", o.cap_rev_mps, "Cap on each revolution's total for --optimal (m/s)")
+      ->check(CLI::Range(1e-6, 1e5))
+      ->needs(optimal);
+  sub->add_option("--kappa", o.kappa, "J2 factor: zero, j2, fitted or a value (overrides the case)");
+  sub->add_option("--id", o.id, "Request id (default: generated)");
+  return sub;
+}
+
+int run_rendezvous(const RendezvousOptions& o) {
+  std::string text;
+  {
+    std::ifstream in(o.case_path);
+    std::ostringstream buf;
+    if (in) buf << in.rdbuf();
+    if (!in || in.bad()) {
+      std::cerr << "gnc-ground: error: " << o.case_path << ": cannot read the case file\n";
+      return 2;
+    }
+    text = buf.str();
+  }
+  if (text.size() > kCaseJsonBound) {
+    std::cerr << "gnc-ground: error: " << o.case_path << ": " << text.size() << " bytes, more than the 16384 a request carries\n";
+    return 2;
+  }
+  if (o.kappa.size() > 16) {
+    std::cerr << "gnc-ground: error: --kappa longer than 16 characters\n";
+    return 2;
+  }
+  const std::string id = o.id.empty() ? GroundClient::new_command_id("rdv") : o.id;
+  if (id.size() > 48) {
+    std::cerr << "gnc-ground: error: --id longer than 48 characters\n";
+    return 2;
+  }
+
+  bus::Bus bus({o.domain, o.profiles, "gnc-ground"});
+  std::mutex mutex;
+  std::optional<gnc::RendezvousStrategy> result;
+  bus::Reader<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType> reader(
+      bus, bus::kRendezvousStrategy, [&](const gnc::RendezvousStrategy& s, const auto&) {
+        if (s.request_id().to_string() != id) return;
+        std::lock_guard lock(mutex);
+        if (!result) result = s;
+      });
+  bus::Writer<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType> writer(bus, bus::kRendezvousRequest);
+
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+  };
+  if (!writer.wait_for_readers(1, left())) {
+    std::cerr << "gnc-ground: timeout: no gnc-rendezvous-planner on domain " << o.domain << '\n';
+    return 3;
+  }
+  // The planner's strategy writer matches our reader at about the same time (discovery is not instant).
+  reader.wait_for_writers(1, std::min(left(), std::chrono::milliseconds(2000)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+  gnc::RendezvousRequest r;
+  r.header(bus::make_header("gnc-ground", 1, 0.0, 0));
+  r.request_id(id);
+  r.case_json(text);
+  r.split_alpha(o.split_alpha);
+  r.optimal(o.optimal);
+  r.cap_mps(o.cap_mps);
+  r.cap_rev_mps(o.cap_rev_mps);
+  r.kappa(o.kappa);
+  if (!writer.write(r)) {
+    std::cerr << "gnc-ground: error: cannot write rendezvous/request\n";
+    return 3;
+  }
+  while (!bus::shutdown_requested()) {
+    {
+      std::lock_guard lock(mutex);
+      if (result) break;
+    }
+    if (left().count() <= 0) {
+      std::cerr << "gnc-ground: timeout: no strategy for request " << id << " within " << o.timeout_s << " s\n";
+      return 3;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::optional<gnc::RendezvousStrategy> s;
+  {
+    std::lock_guard lock(mutex);
+    s = result;
+  }
+  if (!s) return 3;  // interrupted
+  if (o.json) print_json(*s);
+  else print_table(*s);
+  return s->status().to_string() == "OK" ? 0 : 1;
+}
+
+}  // namespace gnc::ground

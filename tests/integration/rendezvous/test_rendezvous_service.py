@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""gnc-rendezvous-planner end to end: gnc-ground rendezvous against gnc-analyze rendezvous (python3 stdlib).
+
+Starts the planner on a private domain, plans ATV case 2 (coplanar) with --optimal through the bus, checks
+F <= 197.5 m/s and that it equals the CLI's F to 1e-9 relative (same core), then sends a malformed case and
+expects REJECTED with a reason while the planner stays alive. Always stops the planner it started.
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def run(cmd, timeout):
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--planner", required=True)
+    ap.add_argument("--ground", required=True)
+    ap.add_argument("--analyze", required=True)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--profiles", required=True)
+    ap.add_argument("--domain", type=int, default=93)
+    a = ap.parse_args()
+
+    env = dict(os.environ, GNC_DDS_PROFILES=a.profiles)
+    os.environ.update(env)
+    case2 = os.path.join(a.data, "atv_case2_coplanar.json")
+    ground = [a.ground, "rendezvous", "--domain", str(a.domain), "--timeout-s", "120"]
+    failures = []
+
+    planner = subprocess.Popen([a.planner, "--domain", str(a.domain)], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        # 1. Through the service vs the CLI.
+        t0 = time.monotonic()
+        rc, out, err = run(ground + ["--case", case2, "--optimal", "--json"], 180)
+        wall = time.monotonic() - t0
+        if rc != 0:
+            failures.append(f"ground rendezvous case 2: exit {rc}: {err.strip()} {out.strip()}")
+        else:
+            svc = json.loads(out.strip().splitlines()[-1])
+            rc2, out2, err2 = run([a.analyze, "rendezvous", "--case", case2, "--optimal", "--json"], 180)
+            if rc2 != 0:
+                failures.append(f"gnc-analyze case 2: exit {rc2}: {err2.strip()}")
+            else:
+                cli = json.loads(out2)
+                f_svc, f_cli = svc["total_dv_mps"], cli["total_dv_mps"]
+                print(f"case 2 optimum: service F {f_svc:.9f} m/s ({svc.get('compute_s', 0):.3f} s compute, "
+                      f"{wall:.2f} s wall), CLI F {f_cli:.9f} m/s")
+                if not f_svc <= 197.5:
+                    failures.append(f"case 2 optimum F {f_svc} > 197.5 m/s")
+                if abs(f_svc - f_cli) > 1e-9 * abs(f_cli):
+                    failures.append(f"service F {f_svc} != CLI F {f_cli}")
+                if svc.get("status") != "OK" or svc.get("method") != "optimal":
+                    failures.append(f"unexpected status/method: {svc.get('status')} {svc.get('method')}")
+
+        # 2. A malformed case: REJECTED with a reason, exit 1, the planner still alive.
+        with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as bad:
+            bad.write('{"name": "broken", "orbit": ')
+        try:
+            rc, out, err = run(ground + ["--case", bad.name, "--json"], 60)
+        finally:
+            os.unlink(bad.name)
+        reply = json.loads(out.strip().splitlines()[-1]) if out.strip() else {}
+        print(f"malformed case: exit {rc}, {reply.get('status')}: {reply.get('reason')}")
+        if rc != 1 or reply.get("status") != "REJECTED" or not reply.get("reason"):
+            failures.append(f"malformed case: expected REJECTED with a reason (exit 1), got exit {rc}: {out} {err}")
+        # A bad field (valid JSON).
+        with open(case2) as f:
+            case = json.load(f)
+        case["B"] = [1.0, 2.0]
+        with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as bad:
+            json.dump(case, bad)
+        try:
+            rc, out, err = run(ground + ["--case", bad.name], 60)
+        finally:
+            os.unlink(bad.name)
+        print(f"bad field: exit {rc}: {out.strip().splitlines()[-1] if out.strip() else err.strip()}")
+        if rc != 1 or "REJECTED" not in out:
+            failures.append(f"bad field: expected REJECTED (exit 1), got exit {rc}: {out} {err}")
+        # An unreadable file: exit 2, one line.
+        rc, out, err = run(ground + ["--case", "/nonexistent/case.json"], 30)
+        if rc != 2 or len(err.strip().splitlines()) != 1:
+            failures.append(f"unreadable file: expected exit 2 and one line, got {rc}: {err}")
+        if planner.poll() is not None:
+            failures.append(f"the planner died (exit {planner.returncode})")
+        else:
+            # Still answering after the bad requests.
+            rc, out, err = run(ground + ["--case", case2, "--json"], 120)
+            if rc != 0:
+                failures.append(f"planner not answering after bad requests: exit {rc}: {err}")
+    finally:
+        if planner.poll() is None:
+            planner.send_signal(signal.SIGTERM)
+            try:
+                planner.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                planner.kill()
+                planner.wait()
+                failures.append("the planner did not stop on SIGTERM within 10 s")
+            else:
+                if planner.returncode != 0:
+                    failures.append(f"the planner exited {planner.returncode} on SIGTERM")
+        log = planner.stdout.read() if planner.stdout else ""
+        print("planner log:\n" + log)
+    for f in failures:
+        print("FAIL: " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -39,10 +39,21 @@ def main():
     planner = subprocess.Popen([a.planner, "--domain", str(a.domain)], stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, text=True, env=env)
     try:
-        # 1. Through the service vs the CLI.
+        # 1. Through the service vs the CLI, watching system/health while the worker computes.
         t0 = time.monotonic()
-        rc, out, err = run(ground + ["--case", case2, "--optimal", "--json"], 180)
+        req = subprocess.Popen(ground + ["--case", case2, "--optimal", "--json"], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True, env=env)
+        _, hout, _ = run([a.ground, "echo", "system/health", "--domain", str(a.domain), "--json",
+                          "--count", "3", "--duration-s", "60"], 90)
+        out, err = req.communicate(timeout=180)
+        rc = req.returncode
         wall = time.monotonic() - t0
+        health = [json.loads(line) for line in hout.splitlines() if line.startswith("{")]
+        mine = [h for h in health if h.get("service") == "gnc-rendezvous-planner"]
+        busy = [h for h in mine if str(h.get("detail", "")).startswith("computing")]
+        print(f"system/health during the request: {len(mine)} planner samples, {len(busy)} 'computing'")
+        if not mine:
+            failures.append("no system/health from the planner while it computed")
         if rc != 0:
             failures.append(f"ground rendezvous case 2: exit {rc}: {err.strip()} {out.strip()}")
         else:

@@ -1,11 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set up, build, then run the default analysis — the solar beta angle over the coming year
-# (seed 000 Fig. 2) and the SSV screening of an LVLH hold over the whole beta range.
+# The main job: set up, build, then run the service graph with its default scenario (deploy/scenarios/default.sh):
+# +XVV held at orbit noon, the eigenaxis +XVV -> -XVV in 93 min in lockstep time with the live monitor on screen,
+# then a frozen-sun pitch that raises an SSV alarm, the alarms acknowledged, and a closing summary.
+# The launcher stops every service afterwards (also on Ctrl-C) and leaves nothing in /dev/shm.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/build.sh
-analyze=build/bin/gnc-analyze
-echo
-"$analyze" beta-year --days 365
-echo
-"$analyze" screen-hold --attitude +XVV --beta-min -75 --beta-max 75 --step 5
+exec ./deploy/gnc-launch --domain "${GNC_DOMAIN:-7}" --bin-dir build/bin --run-after deploy/scenarios/default.sh

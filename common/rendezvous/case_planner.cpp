@@ -170,9 +170,10 @@ CasePlanResult plan_case(const RendezvousCase& c, const CasePlanOptions& options
   } catch (const std::invalid_argument& e) {
     input_error(c.source, e.what());
   }
-  if (out.optimum && !out.optimum->result.caps_respected) out.messages.push_back("the optimum exceeds a cap");
-  if (out.propagation) {
-    out.messages.push_back("propagated miss " + std::to_string(out.propagation->miss_distance_m / 1e3) + " km");
+  if (out.optimum && !out.optimum->result.caps_respected) {
+    out.messages.push_back("caps not respected: largest burn " + std::to_string(out.optimum->result.max_burn_mps) +
+                           " m/s, largest revolution total " +
+                           std::to_string(out.optimum->result.max_revolution_total_mps) + " m/s");
   }
   return out;
 }

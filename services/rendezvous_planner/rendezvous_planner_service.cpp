@@ -109,10 +109,14 @@ gnc::RendezvousStrategy plan_request(const gnc::RendezvousRequest& request) {
     out["request_id"] = request.request_id().to_string();
     const std::string text = out.dump();
     std::string reason;
+    for (const auto& m : r.messages) {
+      if (m.find("cap") != std::string::npos) reason += (reason.empty() ? "" : "; ") + m;
+    }
     if (text.size() <= kResultJsonBound) {
       s.result_json(text);
     } else {
-      reason = "result_json omitted (" + std::to_string(text.size()) + " bytes > 32768)";
+      reason += std::string(reason.empty() ? "" : "; ") + "result_json omitted (" + std::to_string(text.size()) +
+                " bytes > 32768)";
     }
     if (r.chosen.maneuvers.size() > kManeuverBound) {
       reason += (reason.empty() ? "" : "; ") + std::to_string(r.chosen.maneuvers.size()) +

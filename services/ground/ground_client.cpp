@@ -56,8 +56,20 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handle
 
 bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout) {
   if (!command_writer_->wait_for_readers(1, match_timeout)) return false;
-  // Give the other matched services a moment to finish matching too (discovery is not instant).
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // Several services read ground/command (planner, ephemeris, thermal monitor) and discovery is not instant:
+  // a volatile command written when only the first of them has matched is lost for the others. Wait until the
+  // number of matched readers has been stable for a while (bounded), then write.
+  const auto start = std::chrono::steady_clock::now();
+  auto stable_since = start;
+  int matched = command_writer_->matched();
+  while (std::chrono::steady_clock::now() - stable_since < std::chrono::milliseconds(750) &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(5)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (command_writer_->matched() != matched) {
+      matched = command_writer_->matched();
+      stable_since = std::chrono::steady_clock::now();
+    }
+  }
   command.header(bus::make_header("gnc-ground", ++seq_, 0.0, 0));
   return command_writer_->write(command);
 }

@@ -15,7 +15,7 @@ AttitudePlannerService::AttitudePlannerService(bus::Bus& bus, const config::IssC
   health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-attitude-planner");
   command_writer_ = std::make_unique<bus::Writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>>(bus_, bus::kAttitudeCommand);
   plan_writer_ = std::make_unique<bus::Writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>>(bus_, bus::kPlanManeuver);
-  ack_writer_ = std::make_unique<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>>(bus_, bus::kGroundAck);
+  acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-attitude-planner");
   ephemeris_reader_ = std::make_unique<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(
       bus_, bus::kEphemerisState, [this](const gnc::EphemerisState& e, const auto&) { events_.post([this, e] { on_ephemeris(e); }); });
   ground_reader_ = std::make_unique<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(
@@ -23,12 +23,7 @@ AttitudePlannerService::AttitudePlannerService(bus::Bus& bus, const config::IssC
 }
 
 void AttitudePlannerService::ack(const std::string& id, gnc::AckState state, const std::string& reason) {
-  gnc::CommandAck a;
-  a.command_id(id.substr(0, 48));
-  a.header(bus::make_header("gnc-attitude-planner", ++ack_seq_, t_now_, 0));
-  a.state(state);
-  a.reason(reason.substr(0, 200));
-  ack_writer_->write(a);
+  acks_->publish(id, state, t_now_, reason);
   if (state == gnc::ACK_REJECTED || state == gnc::ACK_FAILED) log_.warn(id + " " + (state == gnc::ACK_REJECTED ? "rejected: " : "failed: ") + reason);
 }
 

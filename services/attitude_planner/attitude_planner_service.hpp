@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bus/ack.hpp"
 #include "bus/bus.hpp"
 #include "bus/convert.hpp"
 #include "bus/event_queue.hpp"
@@ -51,7 +52,7 @@ class AttitudePlannerService {
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>> command_writer_;
   std::unique_ptr<bus::Writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>> plan_writer_;
-  std::unique_ptr<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_writer_;
+  std::unique_ptr<bus::AckPublisher> acks_;
   std::unique_ptr<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> ephemeris_reader_;
   std::unique_ptr<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>> ground_reader_;
 
@@ -61,7 +62,7 @@ class AttitudePlannerService {
   bus::ScenarioGeometry scenario_;
   std::vector<gnc::GroundCommand> before_first_tick_;
   std::set<std::string> seen_commands_;
-  std::uint64_t seq_ = 0, ack_seq_ = 0, plan_seq_ = 0;
+  std::uint64_t seq_ = 0, plan_seq_ = 0;
 };
 
 }  // namespace gnc::services

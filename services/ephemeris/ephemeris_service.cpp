@@ -31,7 +31,7 @@ EphemerisService::EphemerisService(bus::Bus& bus, const config::IssConfig& confi
       model_(bus::make_ephemeris_model(config.orbit, scenario_)) {
   health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-ephemeris");
   state_writer_ = std::make_unique<bus::Writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(bus_, bus::kEphemerisState);
-  ack_writer_ = std::make_unique<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>>(bus_, bus::kGroundAck);
+  acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-ephemeris");
   attitude_reader_ = std::make_unique<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>>(
       bus_, bus::kAttitudeState,
       [this](const gnc::AttitudeState& s, const auto&) { events_.post([this, t = s.header().stamp().tick()] { track(actuator_, t); }); },
@@ -49,13 +49,7 @@ EphemerisService::EphemerisService(bus::Bus& bus, const config::IssConfig& confi
 }
 
 void EphemerisService::ack(const std::string& id, gnc::AckState state, const std::string& reason) {
-  gnc::CommandAck a;
-  a.command_id(id.substr(0, 48));
-  a.header(bus::make_header("gnc-ephemeris", ++ack_seq_, published_tick_ ? static_cast<double>(*published_tick_) / options_.rate_hz : 0.0,
-                            published_tick_.value_or(0)));
-  a.state(state);
-  a.reason(reason.substr(0, 200));
-  ack_writer_->write(a);
+  acks_->publish(id, state, published_tick_ ? static_cast<double>(*published_tick_) / options_.rate_hz : 0.0, reason);
 }
 
 void EphemerisService::on_ground_command(const gnc::GroundCommand& c) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "bus/ack.hpp"
 #include "bus/bus.hpp"
 #include "bus/convert.hpp"
 #include "bus/event_queue.hpp"
@@ -67,7 +68,7 @@ class EphemerisService {
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> state_writer_;
-  std::unique_ptr<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_writer_;
+  std::unique_ptr<bus::AckPublisher> acks_;
   std::unique_ptr<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>> attitude_reader_;
   std::unique_ptr<bus::Reader<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>> thermal_reader_;
   std::unique_ptr<bus::Reader<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>> command_reader_;
@@ -80,7 +81,7 @@ class EphemerisService {
   std::chrono::steady_clock::time_point next_paced_{};
   std::optional<ephem::OrbitEvents> events_cache_;
   std::set<std::string> seen_commands_;
-  std::uint64_t seq_ = 0, ack_seq_ = 0;
+  std::uint64_t seq_ = 0;
 };
 
 }  // namespace gnc::services

@@ -29,7 +29,7 @@ ThermalMonitorService::ThermalMonitorService(bus::Bus& bus, const config::IssCon
   health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-thermal-monitor");
   status_writer_ = std::make_unique<bus::Writer<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>>(bus_, bus::kThermalStatus);
   alarm_writer_ = std::make_unique<bus::Writer<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>>(bus_, bus::kThermalAlarm);
-  ack_writer_ = std::make_unique<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>>(bus_, bus::kGroundAck);
+  acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-thermal-monitor");
   ephemeris_reader_ = std::make_unique<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(
       bus_, bus::kEphemerisState, [this](const gnc::EphemerisState& e, const auto&) { events_.post([this, e] { on_ephemeris(e); }); });
   attitude_reader_ = std::make_unique<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>>(
@@ -155,12 +155,7 @@ void ThermalMonitorService::on_plan(const gnc::ManeuverPlan& p) {
 }
 
 void ThermalMonitorService::ack(const std::string& id, gnc::AckState state, const std::string& reason) {
-  gnc::CommandAck a;
-  a.command_id(id.substr(0, 48));
-  a.header(bus::make_header("gnc-thermal-monitor", ++ack_seq_, t_now_, 0));
-  a.state(state);
-  a.reason(reason.substr(0, 200));
-  ack_writer_->write(a);
+  acks_->publish(id, state, t_now_, reason);
 }
 
 void ThermalMonitorService::on_ground_command(const gnc::GroundCommand& c) {

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "bus/ack.hpp"
 #include "bus/bus.hpp"
 #include "bus/event_queue.hpp"
 #include "bus/health.hpp"
@@ -47,7 +48,7 @@ class ThermalMonitorService {
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>> status_writer_;
   std::unique_ptr<bus::Writer<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>> alarm_writer_;
-  std::unique_ptr<bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_writer_;
+  std::unique_ptr<bus::AckPublisher> acks_;
   std::unique_ptr<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> ephemeris_reader_;
   std::unique_ptr<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>> attitude_reader_;
   std::unique_ptr<bus::Reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>> plan_reader_;
@@ -62,7 +63,7 @@ class ThermalMonitorService {
   double min_window_avg_ = -1.0;
   double t_now_ = 0.0;
   std::set<std::string> seen_commands_;
-  std::uint64_t seq_ = 0, alarm_seq_ = 0, ack_seq_ = 0;
+  std::uint64_t seq_ = 0, alarm_seq_ = 0;
 };
 
 }  // namespace gnc::services

@@ -10,6 +10,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # math, optimal control, CLI, JSON
   libeigen3-dev coinor-libipopt-dev libcli11-dev nlohmann-json3-dev
+  # Ipopt's pkg-config links -llapack -lblas: their .so links live in the -dev packages
+  liblapack-dev libblas-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the launcher, tests and docs generation

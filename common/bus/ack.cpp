@@ -2,6 +2,8 @@
 
 #include "bus/convert.hpp"
 
+#include <iostream>
+
 namespace gnc::bus {
 
 AckPublisher::AckPublisher(Bus& bus, std::string service) : writer_(bus, kGroundAck), service_(std::move(service)) {}
@@ -12,7 +14,9 @@ void AckPublisher::publish(const std::string& command_id, gnc::AckState state, d
   a.header(make_header(service_, ++seq_, t_s, 0));
   a.state(state);
   a.reason(reason.substr(0, 200));
-  writer_.write(a);
+  // An ack that cannot be written leaves the ground waiting: say so where the operator's logs are.
+  if (!writer_.write(a))
+    std::cerr << service_ << ": ERROR: could not write ground/ack for " << command_id << " (DDS write failed)" << std::endl;
 }
 
 }  // namespace gnc::bus

@@ -30,21 +30,27 @@ events() { python3 "$HERE/scenario_events.py" "$@"; }
 step() { printf '\n==== %s\n' "$*"; }
 note() { printf '     %s\n' "$*"; }
 
-# send ID ARGS...: one gnc-ground command with a fixed id (its acks show in the monitor). If nobody answers
-# (exit 3: gnc-ground can write before the right service has matched), it is sent once more with the same id:
-# services ignore duplicate ids, so this cannot run anything twice.
+# send ID ARGS...: one gnc-ground command with a fixed id (its acks show in the monitor). gnc-ground writes as
+# soon as the first ground/command reader has matched, so a command can be lost before the service it is for
+# has matched: with no answer in 8 s (exit 3) it is sent again with the same id, up to 3 times -- services ignore
+# duplicate ids, so nothing can run twice.
 send() {
     id=$1
     shift
-    ground --timeout-s 20 "$@" --id "$id" >/dev/null && return 0 || rc=$?
-    [ "$rc" -eq 3 ] || return "$rc"
-    note "no answer to $id; sending it again with the same id"
-    ground --timeout-s 20 "$@" --id "$id" >/dev/null
+    for attempt in 1 2 3; do
+        rc=0
+        ground --timeout-s 8 "$@" --id "$id" >/dev/null 2>"$LOGS/send.err" || rc=$?
+        [ "$rc" -eq 3 ] || break
+        note "no answer to $id (attempt $attempt)"
+    done
+    [ "$rc" -eq 0 ] || cat "$LOGS/send.err" >&2
+    return "$rc"
 }
 
 WATCHES=
 stop_watches() {
-    for pid in $WATCHES; do kill -INT "$pid" 2>/dev/null || true; done
+    # SIGTERM: a non-interactive sh starts background jobs with SIGINT ignored
+    for pid in $WATCHES; do kill -TERM "$pid" 2>/dev/null || true; done
     for pid in $WATCHES; do wait "$pid" 2>/dev/null || true; done
     WATCHES=
 }
@@ -52,9 +58,9 @@ trap stop_watches EXIT
 
 step "iss-gnc default scenario on DDS domain $GNC_DOMAIN (lockstep time, beta = 0)"
 note "live monitor below: [t= sim s] ACK / PLAN / ALARM / ATT / THERM lines; [wall] service liveliness"
-ground watch --every-s 300 &
+"$BIN/gnc-ground" --domain "$GNC_DOMAIN" watch --every-s 300 &
 WATCHES="$WATCHES $!"
-ground --json watch --every-s 10 >"$EVENTS" 2>/dev/null &
+"$BIN/gnc-ground" --domain "$GNC_DOMAIN" --json watch --every-s 10 >"$EVENTS" 2>/dev/null &
 WATCHES="$WATCHES $!"
 n=0
 until grep -q '"event":"attitude"' "$EVENTS" 2>/dev/null; do
@@ -69,7 +75,11 @@ send "hold-$RUN" hold --attitude +XVV --wait
 step "2/5  eigenaxis +XVV -> -XVV in 93 min, start now (a 180-deg yaw about the nadir axis)"
 send "$M1" maneuver --from +XVV --to -XVV --algorithm eigenaxis --duration-min 93 --start now
 events await-ack "$EVENTS" "$M1"
-note "$M1 completed: holding -XVV"
+# The planner holds the target after a maneuver under the maneuver's id, and the monitor accumulates cone dwell
+# from the start of the maneuver: over the 93 min plus the orbit until the next noon, the sun circling the body
+# at -XVV would fill a 20-min dwell in one cone. A fresh hold restarts the count, as an operator would do.
+note "$M1 completed; commanding a fresh -XVV hold until the next maneuver"
+send "hold2-$RUN" hold --attitude -XVV --wait
 
 # The frozen sun. In any LVLH hold the sun turns about the orbit normal at n = 3.87 deg/min (93-min orbit) as
 # seen from the body, which passes the SSV rate test (1.67 deg/min). The LVLH frame itself rotates about the

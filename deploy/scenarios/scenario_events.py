@@ -12,6 +12,7 @@ Exit code 3 on timeout (wall clock).
 """
 import argparse
 import json
+import os
 import sys
 import time
 
@@ -32,13 +33,28 @@ def events(path):
     return out
 
 
-def poll(path, probe, timeout_s, what):
+def size(path):
+    try:
+        return os.path.getsize(path)
+    except OSError:
+        return 0
+
+
+def poll(path, probe, timeout_s, what, silent_s=30):
+    """Waits for probe(events) to return something; gives up after timeout_s, or when the watch has written
+    nothing for silent_s (the graph is gone: the clock always produces attitude lines)."""
     deadline = time.monotonic() + timeout_s
+    last_size, last_change = size(path), time.monotonic()
     while time.monotonic() < deadline:
         found = probe(events(path))
         if found is not None:
             return found
         time.sleep(0.3)
+        if size(path) != last_size:
+            last_size, last_change = size(path), time.monotonic()
+        elif time.monotonic() - last_change > silent_s:
+            sys.stderr.write(f"scenario: no events for {silent_s} s while waiting for {what}: is the graph down?\n")
+            sys.exit(3)
     sys.stderr.write(f"scenario: timed out after {timeout_s:.0f} s waiting for {what}\n")
     sys.exit(3)
 

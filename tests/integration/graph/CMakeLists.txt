@@ -1,0 +1,9 @@
+# The real service graph (deploy/gnc-launch + default.json) driven by gnc-ground --json: Python only, one ctest per
+# case, each on its own DDS domain (see DOMAINS in test_graph.py), so the cases may run in parallel. PROCESSORS
+# tells ctest -j that each one keeps about two cores busy (a lockstep graph runs as fast as it can).
+foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart)
+  add_test(NAME graph.${case}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_graph.py ${case}
+                   --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+  set_tests_properties(graph.${case} PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+endforeach()

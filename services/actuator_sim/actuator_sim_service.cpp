@@ -150,9 +150,12 @@ void ActuatorSimService::advance() {
 
 int ActuatorSimService::run() {
   log_.info("domain " + std::to_string(bus_.domain_id()) + ", initial attitude " + options_.initial_attitude);
+  auto wait = std::chrono::milliseconds(20);
   while (!bus::shutdown_requested()) {
-    events_.run_for(std::chrono::milliseconds(waiting_ ? 5 : 20));
+    events_.run_for(wait);
+    auto logic = events_.hold();
     if (waiting_) advance();
+    wait = std::chrono::milliseconds(waiting_ ? 5 : 20);
     const auto& st = core_->state();
     std::string detail = std::string(spacecraft::to_string(st.mode)) +
                          (st.mode == spacecraft::ActuatorMode::kSafeHold ? " (" + st.safe_hold_reason + ")" : "");

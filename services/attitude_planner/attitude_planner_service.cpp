@@ -197,6 +197,7 @@ int AttitudePlannerService::run() {
   log_.info("domain " + std::to_string(bus_.domain_id()) + ", initial hold " + options_.initial_hold);
   while (!bus::shutdown_requested()) {
     events_.run_for(std::chrono::milliseconds(20));
+    auto logic = events_.hold();
     std::string detail = "idle";
     if (executive_) detail = executive_->busy() ? "maneuver " + *executive_->busy() : "holding";
     health_->update("RUNNING", t_now_, counters_, detail);

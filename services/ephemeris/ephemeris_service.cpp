@@ -34,15 +34,15 @@ EphemerisService::EphemerisService(bus::Bus& bus, const config::IssConfig& confi
   acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-ephemeris");
   attitude_reader_ = std::make_unique<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>>(
       bus_, bus::kAttitudeState,
-      [this](const gnc::AttitudeState& s, const auto&) { events_.post([this, t = s.header().stamp().tick()] { track(actuator_, t); }); },
+      [this](const gnc::AttitudeState& s, const auto&) { events_.post([this, t = s.header().stamp().tick()] { on_answer(actuator_, t); }); },
       [this](const bus::LivelinessChange& c) { events_.post([this, c] { liveliness(actuator_, c); }); });
   thermal_reader_ = std::make_unique<bus::Reader<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>>(
       bus_, bus::kThermalStatus,
-      [this](const gnc::ThermalStatus& s, const auto&) { events_.post([this, t = s.header().stamp().tick()] { track(thermal_, t); }); },
+      [this](const gnc::ThermalStatus& s, const auto&) { events_.post([this, t = s.header().stamp().tick()] { on_answer(thermal_, t); }); },
       [this](const bus::LivelinessChange& c) { events_.post([this, c] { liveliness(thermal_, c); }); });
   command_reader_ = std::make_unique<bus::Reader<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>>(
       bus_, bus::kAttitudeCommand,
-      [this](const gnc::AttitudeCommand& c, const auto&) { events_.post([this, t = c.header().stamp().tick()] { track(planner_, t); }); },
+      [this](const gnc::AttitudeCommand& c, const auto&) { events_.post([this, t = c.header().stamp().tick()] { on_answer(planner_, t); }); },
       [this](const bus::LivelinessChange& c) { events_.post([this, c] { liveliness(planner_, c); }); });
   ground_reader_ = std::make_unique<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(
       bus_, bus::kGroundCommand, [this](const gnc::GroundCommand& c, const auto&) { events_.post([this, c] { on_ground_command(c); }); });
@@ -71,6 +71,15 @@ void EphemerisService::on_ground_command(const gnc::GroundCommand& c) {
   options_.time_scale = s;
   next_paced_ = std::chrono::steady_clock::now();
   ack(id, gnc::ACK_COMPLETED);
+}
+
+bool EphemerisService::finished() const {
+  return options_.duration_s > 0.0 && static_cast<double>(next_tick_) / options_.rate_hz > options_.duration_s;
+}
+
+void EphemerisService::on_answer(LockstepPeer& peer, std::uint64_t tick) {
+  track(peer, tick);
+  if (clock_running_ && options_.time_scale == 0.0 && !finished() && lockstep_ready()) publish_tick();
 }
 
 bool EphemerisService::lockstep_ready() const {
@@ -113,6 +122,7 @@ int EphemerisService::run() {
   const auto start_deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.start_timeout_s));
   while (!bus::shutdown_requested() && state_writer_->matched() < options_.wait_for_readers) {
     events_.run_for(std::chrono::milliseconds(20));
+    auto logic = events_.hold();
     health_->update("STARTING", 0.0, counters_, "waiting for subscribers");
     if (clock::now() > start_deadline) {
       log_.warn("start timeout: ticking with " + std::to_string(state_writer_->matched()) + " readers");
@@ -123,12 +133,16 @@ int EphemerisService::run() {
   const auto settle = clock::now() + std::chrono::milliseconds(500);
   while (!bus::shutdown_requested() && clock::now() < settle) events_.run_for(std::chrono::milliseconds(20));
   log_.info("clock running");
+  {
+    auto logic = events_.hold();
+    clock_running_ = true;  // from now on an answer that completes a lockstep tick publishes the next one at once
+  }
 
   const auto lockstep_timeout = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.lockstep_timeout_s));
   next_paced_ = clock::now();
   while (!bus::shutdown_requested()) {
-    const bool finished = options_.duration_s > 0.0 && static_cast<double>(next_tick_) / options_.rate_hz > options_.duration_s;
-    if (!finished) {
+    auto logic = events_.hold();
+    if (!finished()) {
       if (options_.time_scale == 0.0) {
         if (lockstep_ready()) {
           publish_tick();
@@ -147,10 +161,15 @@ int EphemerisService::run() {
         if (next_paced_ < clock::now() - std::chrono::seconds(1)) next_paced_ = clock::now();  // do not burst after a stall
       }
     }
-    const auto wait = options_.time_scale == 0.0 ? std::chrono::milliseconds(2) : std::chrono::milliseconds(1);
-    events_.run_for(wait);
     health_->update("RUNNING", published_tick_ ? static_cast<double>(*published_tick_) / options_.rate_hz : 0.0, counters_,
                     options_.time_scale == 0.0 ? "lockstep" : "paced");
+    const auto wait = options_.time_scale == 0.0 ? std::chrono::milliseconds(2) : std::chrono::milliseconds(1);
+    logic.unlock();
+    events_.run_for(wait);
+  }
+  {
+    auto logic = events_.hold();
+    clock_running_ = false;
   }
   log_.info("shutting down");
   return 0;

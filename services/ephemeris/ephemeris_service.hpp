@@ -57,6 +57,8 @@ class EphemerisService {
   void on_ground_command(const gnc::GroundCommand& command);
   void ack(const std::string& id, gnc::AckState state, const std::string& reason = "");
   bool lockstep_ready() const;
+  bool finished() const;
+  void on_answer(LockstepPeer& peer, std::uint64_t tick);  // a peer's sample for `tick`; may publish the next tick
   void publish_tick();
 
   bus::Bus& bus_;
@@ -64,7 +66,7 @@ class EphemerisService {
   bus::ScenarioGeometry scenario_;
   ephem::EphemerisModel model_;
   bus::ServiceLog log_{"gnc-ephemeris"};
-  bus::EventQueue events_;
+  bus::EventQueue events_{bus::dispatch_from_env(bus::Dispatch::kInline)};  // the lockstep chain: see event_queue.hpp
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> state_writer_;
@@ -75,6 +77,7 @@ class EphemerisService {
   std::unique_ptr<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>> ground_reader_;
 
   LockstepPeer actuator_, thermal_, planner_;
+  bool clock_running_ = false;
   std::uint64_t next_tick_ = 0;  // tick to publish next
   std::optional<std::uint64_t> published_tick_;
   std::chrono::steady_clock::time_point published_at_{};

@@ -19,6 +19,7 @@ add_library(gnc_planning_optimal STATIC
   optimal/solve_nlp.cpp
   optimal/initial_guess.cpp
   optimal/optimal_plan.cpp
-  optimal/planner.cpp)
+  optimal/planner.cpp
+  optimal/plan_screening.cpp)
 target_link_libraries(gnc_planning_optimal PUBLIC gnc_planning_eigenaxis PkgConfig::IPOPT Threads::Threads ${CMAKE_DL_LIBS})
 gnc_warnings(gnc_planning_optimal)

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "planning/eigenaxis.hpp"
+#include "planning/optimal/optimal_plan.hpp"
 #include "spacecraft/orbit_sampler.hpp"
 
 namespace gnc::planning::optimal {
@@ -109,6 +110,52 @@ std::vector<double> lift_to_tcopm(const Transcription& opm, const std::vector<do
     x[static_cast<std::size_t>(tc.var(a + 1, kS))] = Sa + c * (5 * rho(a) + 8 * rho(a + 1) - rho(a + 2)) / 24.0;
     x[static_cast<std::size_t>(tc.var(a + 2, kS))] = Sa + c * (rho(a) + 4 * rho(a + 1) + rho(a + 2)) / 6.0;
   }
+  return x;
+}
+
+namespace {
+
+void integrate_sun_state(const Transcription& tc, std::vector<double>& x) {
+  const double c = tc.h() * tc.sun_integral_gain();
+  const auto rho = [&](int j) { return x[static_cast<std::size_t>(tc.var(j, kRho))]; };
+  for (int k = 0; k < tc.segments(); ++k) {
+    const int a = 2 * k;
+    const double Sa = x[static_cast<std::size_t>(tc.var(a, kS))];
+    x[static_cast<std::size_t>(tc.var(a + 1, kS))] = Sa + c * (5 * rho(a) + 8 * rho(a + 1) - rho(a + 2)) / 24.0;
+    x[static_cast<std::size_t>(tc.var(a + 2, kS))] = Sa + c * (rho(a) + 4 * rho(a + 1) + rho(a + 2)) / 6.0;
+  }
+}
+
+void set_sun_rate(const Transcription& tc, std::vector<double>& x, int j) {
+  Eigen::Matrix<double, 7, 1> qw;
+  for (int i = 0; i < 7; ++i) qw(i) = x[static_cast<std::size_t>(tc.var(j, i))];
+  const double sun_rate_sq = tc.point_function<double>(j, qw)(kOutSunRate);
+  x[static_cast<std::size_t>(tc.var(j, kRho))] = 0.999 * std::sqrt(std::max(0.0, sun_rate_sq));
+}
+
+}  // namespace
+
+std::vector<double> guess_from_plan(const Transcription& tr, const OptimalPlan& plan) {
+  std::vector<double> x(static_cast<std::size_t>(tr.n_vars()), 0.0);
+  Quat prev = tr.q0_B_I();
+  for (int j = 0; j < tr.points(); ++j) {
+    const double t = tr.time_s(j);
+    const ReferencePoint r = plan.at(t);
+    Quat q = j == 0 ? tr.q0_B_I() : r.q_B_I;
+    if (q.dot(prev) < 0) q.coeffs() *= -1.0;
+    prev = q;
+    const Vec3 w = j == 0 ? tr.w0_B() : (j == tr.points() - 1 ? tr.wf_B() : r.w_B);
+    const Vec3 u = plan.control_torque_B(t).cwiseQuotient(tr.torque_bound_nm());
+    const double vals[4] = {q.w(), q.x(), q.y(), q.z()};
+    for (int i = 0; i < 4; ++i) x[static_cast<std::size_t>(tr.var(j, kQ + i))] = vals[i];
+    for (int i = 0; i < 3; ++i) {
+      x[static_cast<std::size_t>(tr.var(j, kW + i))] = w(i) / tr.w_ref_rad_per_s();
+      x[static_cast<std::size_t>(tr.var(j, kUp + i))] = std::clamp(u(i), 0.0, 1.0);
+      x[static_cast<std::size_t>(tr.var(j, kUm + i))] = std::clamp(-u(i), 0.0, 1.0);
+    }
+    if (tr.thermal()) set_sun_rate(tr, x, j);
+  }
+  if (tr.thermal()) integrate_sun_state(tr, x);
   return x;
 }
 

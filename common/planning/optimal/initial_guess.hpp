@@ -11,6 +11,8 @@
 
 namespace gnc::planning::optimal {
 
+class OptimalPlan;
+
 using AttitudePath = std::function<math::Quat(double t_s)>;  // q_B_L(t)
 
 struct NamedStart {
@@ -28,6 +30,10 @@ std::vector<double> guess_from_path(const Transcription& tr, const ephem::Epheme
 // TCOPM primal point from an OPM solution on the same grid: the OPM variables, ρ̂ = |ŵ × s_B| and S its
 // Hermite–Simpson integral.
 std::vector<double> lift_to_tcopm(const Transcription& opm, const std::vector<double>& x_opm, const Transcription& tcopm);
+
+// Primal point on `tr`'s grid from a solved plan (possibly on another grid): its interpolated states and
+// controls; for a TCOPM grid ρ̂ = |ŵ × s_B| and S integrated (the mesh check's and re-gridding's start).
+std::vector<double> guess_from_plan(const Transcription& tr, const OptimalPlan& plan);
 
 // Smallest S(t_b) − S(t_a) over the windows for a TCOPM point (rad).
 double min_window_angle_rad(const AttitudeNlp& nlp, const std::vector<SunlitWindow>& windows, const double* x);

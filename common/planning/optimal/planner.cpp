@@ -62,12 +62,14 @@ OpmStage run_opm_starts(const PlanRequest& request, const spacecraft::Spacecraft
   return st;
 }
 
-void fill_start_reports(PlanResult& r, const OpmStage& st, double agreement) {
+void fill_start_reports(PlanResult& r, const OpmStage& st, double agreement, const ephem::EphemerisModel& ephemeris) {
   r.starts = static_cast<int>(st.starts.size());
   for (std::size_t i = 0; i < st.starts.size(); ++i) {
     const NlpSolve& s = st.solves[i];
     r.start_reports.push_back({st.starts[i].name, s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg,
-                               s.seconds});
+                               s.seconds,
+                               s.converged ? std::make_shared<const OptimalPlan>(st.tr, s.outcome.solution.x, ephemeris)
+                                           : nullptr});
     r.starts_converged += s.converged ? 1 : 0;
   }
   if (st.best < st.solves.size()) {
@@ -97,7 +99,7 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   PlanResult r;
   r.algorithm = request.algorithm;
   OpmStage opm = run_opm_starts(request, model, ephemeris);
-  fill_start_reports(r, opm, request.solver.agreement_fraction);
+  fill_start_reports(r, opm, request.solver.agreement_fraction, ephemeris);
   if (opm.best >= opm.solves.size()) {
     r.status = "no OPM start converged";
     for (const StartReport& s : r.start_reports) r.status += "; " + s.name + ": " + s.status;
@@ -166,7 +168,10 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   for (std::size_t c = 0; c < chains.size(); ++c) {
     const Chain& ch = chains[c];
     r.start_reports.push_back({"tcopm-from-" + opm.starts[chain_from[c]].name, ch.last.converged, ch.last.status,
-                               ch.iterations, ch.last.outcome.objective_kg, ch.seconds});
+                               ch.iterations, ch.last.outcome.objective_kg, ch.seconds,
+                               ch.last.converged
+                                   ? std::make_shared<const OptimalPlan>(tc, ch.last.outcome.solution.x, ephemeris)
+                                   : nullptr});
     if (ch.last.converged &&
         (best == chains.size() || ch.last.outcome.objective_kg < chains[best].last.outcome.objective_kg))
       best = c;
@@ -217,7 +222,7 @@ PlanResult replan(const PlanRequest& request, const spacecraft::SpacecraftModel&
   PlanResult r;
   r.algorithm = request.algorithm;
   r.starts = 1;
-  r.start_reports.push_back({"warm", s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg, s.seconds});
+  r.start_reports.push_back({"warm", s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg, s.seconds, {}});
   r.converged = s.converged;
   r.status = s.status;
   r.iterations = s.outcome.iterations;
@@ -246,7 +251,7 @@ PlanResult solve_single_start(const PlanRequest& request, const spacecraft::Spac
   r.algorithm = Algorithm::kOpm;
   r.starts = 1;
   r.start_reports.push_back({starts[start_index].name, s.converged, s.status, s.outcome.iterations,
-                             s.outcome.objective_kg, s.seconds});
+                             s.outcome.objective_kg, s.seconds, {}});
   r.converged = s.converged;
   r.status = s.status;
   r.iterations = s.outcome.iterations;

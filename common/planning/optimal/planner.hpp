@@ -25,6 +25,7 @@ struct StartReport {
   int iterations = 0;
   double propellant_kg = 0.0;
   double solve_time_s = 0.0;
+  std::shared_ptr<const OptimalPlan> plan;  // this start's local optimum (null unless converged)
 };
 
 // What a re-plan needs from a previous solve (opaque to callers).

@@ -3,3 +3,8 @@ gnc_unit_test(planning_tests
   eigenaxis_test.cpp
   eigenaxis_closed_loop_test.cpp)
 target_link_libraries(planning_tests PRIVATE gnc_planning_eigenaxis)
+gnc_unit_test(planning_optimal_tests
+  optimal/opm_test.cpp
+  optimal/tcopm_test.cpp)
+target_link_libraries(planning_optimal_tests PRIVATE gnc_planning_optimal)
+set_tests_properties(${planning_optimal_tests_TESTS} PROPERTIES TIMEOUT 120)

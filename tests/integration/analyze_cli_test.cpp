@@ -154,3 +154,44 @@ TEST(AnalyzeCli, HelpOnEverySubcommand) {
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }
 }
+
+// `plan` (DESIGN §12): the OPM beats the eigenaxis, the closed-loop flight ends on −XVV, the trajectory CSV has the
+// contract header and `ssv` reads it, and the JSON `model` block carries what a re-check needs.
+TEST(AnalyzeCli, PlanOpmContract) {
+  const std::string csv = (std::filesystem::temp_directory_path() / ("gnc_cli_plan_" + std::to_string(::getpid()) + ".csv")).string();
+  const nlohmann::json j = run_json("plan --algorithm opm --from +XVV --to -XVV --duration-min 93 --start orbit-noon "
+                                    "--beta-deg 0 --nodes 40 --no-mesh-check --trajectory-out " + csv);
+  for (const char* key : {"status", "propellant_kg", "eigenaxis_propellant_kg", "solve_time_s", "iterations",
+                          "min_sunlit_avg_rate_deg_per_min", "rate_ssv", "max_cone_dwell_min",
+                          "final_attitude_error_deg", "model"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["status"], "Solve_Succeeded");
+  EXPECT_LT(j["propellant_kg"].get<double>(), j["eigenaxis_propellant_kg"].get<double>());
+  EXPECT_LT(j["final_attitude_error_deg"].get<double>(), 0.5);
+  for (const char* key : {"inertia_kg_m2", "thruster_arm_m", "isp_s", "orbit", "sun"}) EXPECT_TRUE(j["model"].contains(key)) << key;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t_s,q_w,q_x,q_y,q_z,w_x,w_y,w_z,tau_x,tau_y,tau_z,r_x,r_y,r_z,v_x,v_y,v_z,sun_x,sun_y,sun_z,sunlit");
+  const nlohmann::json s = run_json("ssv --trajectory " + csv);
+  EXPECT_NEAR(s["min_forward_avg_rate_deg_per_min"].get<double>(), j["planned_ssv"]["min_forward_avg_rate_deg_per_min"].get<double>(), 1e-9);
+  std::filesystem::remove(csv);
+}
+
+TEST(AnalyzeCli, PlanRejectsBadRequestsInOneLine) {
+  expect_rejected("plan --algorithm opm --duration-min 100", "longer than one orbit");
+  expect_rejected("plan --algorithm opm --to ypr:0,60,0", "envelope infeasible");
+  expect_rejected("plan --algorithm warp", "--algorithm");
+  expect_rejected("plan --algorithm opm --to +ZVV", "+ZVV");
+}
+
+// `beta-sweep` of the eigenaxis yaw flip: the DESIGN §12 contract, one row per β from −75° to 75° in 5° steps.
+TEST(AnalyzeCli, BetaSweepContract) {
+  const nlohmann::json j = run_json("beta-sweep --algorithm eigenaxis --from +XVV --to -XVV --beta-min -75 --beta-max 75 --step 5");
+  ASSERT_EQ(j["betas"].size(), 31u);
+  EXPECT_DOUBLE_EQ(j["betas"][0]["beta_deg"].get<double>(), -75.0);
+  for (const auto& row : j["betas"]) {
+    EXPECT_TRUE(row.contains("rate_ssv"));
+    EXPECT_TRUE(row.contains("min_sunlit_avg_rate_deg_per_min"));
+  }
+}

@@ -12,5 +12,7 @@ void add_beta_year_command(CLI::App& app, GlobalOptions& global);
 void add_eclipse_curve_command(CLI::App& app, GlobalOptions& global);
 void add_ssv_command(CLI::App& app, GlobalOptions& global);
 void add_screen_hold_command(CLI::App& app, GlobalOptions& global);
+void add_plan_command(CLI::App& app, GlobalOptions& global);
+void add_beta_sweep_command(CLI::App& app, GlobalOptions& global);
 
 }  // namespace gnc::analyze

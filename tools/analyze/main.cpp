@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   add_eclipse_curve_command(app, global);
   add_ssv_command(app, global);
   add_screen_hold_command(app, global);
+  add_plan_command(app, global);
+  add_beta_sweep_command(app, global);
   add_rendezvous_command(app);
   // Subcommands accept --json too (after the subcommand name), so contracts like `ssv --trajectory F --json` work.
   for (CLI::App* sub : app.get_subcommands({})) sub->add_flag("--json", global.json, "Print one JSON object instead of tables");

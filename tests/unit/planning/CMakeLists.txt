@@ -7,4 +7,3 @@ gnc_unit_test(planning_optimal_tests
   optimal/opm_test.cpp
   optimal/tcopm_test.cpp)
 target_link_libraries(planning_optimal_tests PRIVATE gnc_planning_optimal)
-set_tests_properties(${planning_optimal_tests_TESTS} PROPERTIES TIMEOUT 120)

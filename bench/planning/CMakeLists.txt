@@ -1,0 +1,2 @@
+gnc_benchmark(bench_optimal_planner optimal_planner_bench.cpp)
+target_link_libraries(bench_optimal_planner PRIVATE gnc_planning_optimal)

@@ -86,7 +86,8 @@ bool EphemerisService::lockstep_ready() const {
   if (!published_tick_) return true;
   const std::uint64_t k = *published_tick_;
   const bool actuator_ok = actuator_.answered(k);
-  const bool thermal_ok = thermal_.alive == 0 || !thermal_.synced || thermal_.answered(k);
+  const auto lag = static_cast<std::uint64_t>(options_.thermal_lag_ticks);
+  const bool thermal_ok = thermal_.alive == 0 || !thermal_.synced || k < lag || thermal_.answered(k - lag);
   const bool planner_ok = planner_.alive == 0 || !planner_.synced || planner_.answered(k);
   return actuator_ok && thermal_ok && planner_ok;
 }

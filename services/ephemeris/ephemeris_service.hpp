@@ -38,6 +38,10 @@ struct EphemerisOptions {
   double start_timeout_s = 60.0;
   double lockstep_timeout_s = 3.0; // a silent peer is waited for this long, then the clock moves on
   double duration_s = 0.0;         // stop ticking after this sim time (0: never)
+  // Lockstep: tick k+1 needs thermal/status k - lag. 0 is DESIGN §3. The monitor only observes (nothing it
+  // publishes feeds the dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick
+  // behind, while taking its hop off the clock's critical path (bench/graph_rate).
+  int thermal_lag_ticks = 0;
 };
 
 // Which peers the lockstep clock waits for, and whether each has caught up with the current tick.

@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_option("--lockstep-timeout-s", options.lockstep_timeout_s, "Wall time a lockstep tick waits for a silent peer")
       ->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  app.add_option("--thermal-lag-ticks", options.thermal_lag_ticks,
+                 "Lockstep: tick k+1 waits for thermal/status k-N (0: DESIGN §3; 1 takes the monitor off the critical path)")
+      ->check(CLI::Range(0, 10))->capture_default_str();
   app.add_option("--duration-s", options.duration_s, "Stop ticking after this sim time (0: never)")->check(CLI::Range(0.0, 1e9));
   int exit_code = 0;
   if (!bus::parse_service_args(app, argc, argv, exit_code)) return exit_code;

@@ -14,7 +14,10 @@ import time
 
 
 def say(name, text):
-    print(f"{name} {text}", flush=True)
+    # One write(2) per line: the grandchild shares this stdout pipe, and print() may write the text and its
+    # newline separately, letting the other process's line land in between.
+    sys.stdout.flush()
+    os.write(sys.stdout.fileno(), f"{name} {text}\n".encode())
 
 
 def main():

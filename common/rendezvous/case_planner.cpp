@@ -170,11 +170,6 @@ CasePlanResult plan_case(const RendezvousCase& c, const CasePlanOptions& options
   } catch (const std::invalid_argument& e) {
     input_error(c.source, e.what());
   }
-  if (out.optimum && !out.optimum->result.caps_respected) {
-    out.messages.push_back("caps not respected: largest burn " + std::to_string(out.optimum->result.max_burn_mps) +
-                           " m/s, largest revolution total " +
-                           std::to_string(out.optimum->result.max_revolution_total_mps) + " m/s");
-  }
   return out;
 }
 

@@ -535,6 +535,26 @@ std::vector<std::pair<double, int>> most_negative_local_minima(const std::vector
   return out;
 }
 
+// The grid as distinct application times, by decreasing ψ: entries closer than kSameTimeRad are one point
+// (one burn under one cap; normalized() would merge their burns). Contradictory revolutions throw.
+constexpr double kSameTimeRad = 1e-9;
+std::vector<GridPoint> distinct_times(std::vector<GridPoint> grid) {
+  std::stable_sort(grid.begin(), grid.end(), [](const GridPoint& a, const GridPoint& b) { return a.psi_rad > b.psi_rad; });
+  std::vector<GridPoint> out;
+  out.reserve(grid.size());
+  for (const auto& g : grid) {
+    if (!out.empty() && out.back().psi_rad - g.psi_rad < kSameTimeRad) {
+      if (out.back().revolution != g.revolution) {
+        throw std::invalid_argument("constrained optimum: grid points at psi = " + std::to_string(g.psi_rad) +
+                                    " rad are given in two revolutions");
+      }
+      continue;
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
 // Impulses with fixed directions from one vector per point (negligible ones dropped, magnitudes capped).
 FixedDirections fixed_directions(const Problem& p, const std::map<int, Eigen::VectorXd>& per_point) {
   double largest = 0.0;
@@ -559,10 +579,12 @@ FixedDirections fixed_directions(const Problem& p, const std::map<int, Eigen::Ve
 
 }  // namespace
 
-OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,
+OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid_in,
                                   const DeviationVector& b, const OptimumOptions& options) {
   validate_deviation(b);
-  if (grid.empty()) throw std::invalid_argument("constrained optimum: empty grid");
+  if (grid_in.empty()) throw std::invalid_argument("constrained optimum: empty grid");
+  for (const auto& g : grid_in) validate_psi(g.psi_rad, "grid point");
+  const std::vector<GridPoint> grid = distinct_times(grid_in);
   const Components comps = options.components;
   if (comps.count() == 0) throw std::invalid_argument("constrained optimum: no impulse components");
   if (comps.lateral && b.size() == kCoplanarRows) {
@@ -583,7 +605,6 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   }
   p.comps = int(p.axes.size());
   p.points = int(grid.size());
-  for (const auto& g : grid) validate_psi(g.psi_rad, "grid point");
   auto check_cap = [](const std::optional<double>& c, const char* what) {
     if (c && !(std::isfinite(*c) && *c > 0.0)) {
       throw std::invalid_argument(std::string("constrained optimum: ") + what + " must be positive and finite");
@@ -833,10 +854,21 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   for (const auto& [rev, total] : rev_totals) {
     result.max_revolution_total_mps = std::max(result.max_revolution_total_mps, total);
   }
+  // Burns leave the purification clipped at the cap; revolution totals are within Ipopt's tolerance (tol on
+  // the scaled problem, ≪ 1e-6 of a cap); the equations hold to round-off after the re-solve, to Ipopt's
+  // tolerance without it. Anything beyond is a failure, never a strategy.
   result.caps_respected =
       (!options.cap_per_burn_mps || result.max_burn_mps <= *options.cap_per_burn_mps * (1.0 + 1e-6)) &&
       (!options.cap_per_revolution_mps ||
        result.max_revolution_total_mps <= *options.cap_per_revolution_mps * (1.0 + 1e-6));
+  const bool equations_met = result.residual.relative <= 1e-6;
+  if (!result.caps_respected || !equations_met) {
+    result.solved = false;
+    result.solver_status = std::string(result.caps_respected ? "Equations_Not_Met(" : "Caps_Violated(") +
+                           result.solver_status + ")";
+    result.strategy = Strategy{};
+    result.residual = EquationResidual{};
+  }
   return result;
 }
 

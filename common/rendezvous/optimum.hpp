@@ -38,13 +38,14 @@ struct OptimumResult {
   EquationResidual residual;
   // Ipopt's return status of the last problem ("Solve_Succeeded"), "Infeasible_Caps" (the artificial variables
   // stayed non-zero: the caps cannot be met on this grid), "Column_Generation_Round_Limit", or
-  // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept.
+  // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept,
+  // "Caps_Violated(<status>)" / "Equations_Not_Met(<status>)" when the final check fails (strategy emptied).
   std::string solver_status;
-  bool solved = false;  // a strategy satisfying the equations within the caps was found
+  bool solved = false;  // a strategy satisfying the equations within the caps was found; else it is empty
   int iterations = 0;                  // Ipopt iterations, all rounds
   int rounds = 0;                      // column-generation rounds (restricted LPs solved)
   double interior_total_dv_mps = 0.0;  // F of Ipopt's last restricted LP, before purification
-  std::size_t grid_points = 0;
+  std::size_t grid_points = 0;  // distinct application times (grid entries within 1e-9 rad are one point)
   double max_burn_mps = 0.0;
   double max_revolution_total_mps = 0.0;
   bool caps_respected = true;  // within 1e-6 relative of each cap
@@ -53,7 +54,8 @@ struct OptimumResult {
 // Throws std::invalid_argument for invalid inputs (empty grid, ψ < 0, non-positive caps, lateral components
 // with a 4-row B, T-only impulses with out-of-plane rows of B that are not zero) and for caps that cannot
 // reach the lower bound of bounds.hpp (too few points or revolutions for the needed Δv). An Ipopt failure
-// (e.g. infeasible caps) is reported in the result with solved = false.
+// (e.g. infeasible caps) is reported in the result with solved = false. Grid entries at one time are one
+// application point (one burn under the burn cap); at one time in two revolutions they throw.
 OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,
                                   const DeviationVector& b, const OptimumOptions& options);
 

@@ -661,7 +661,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     cols.push_back({j, u, p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps) * u});
     return true;
   };
-  const int stride = std::max(1, p.points / 150);
+  const int stride = std::max(1, p.points / std::max(1, options.initial_points));
   for (int j = 0; j < p.points; j += stride) {
     // ± each axis, and with several components also the ± diagonals of each pair of axes.
     for (int c = 0; c < p.comps; ++c) {
@@ -689,9 +689,13 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   opts->SetIntegerValue("max_iter", options.max_iterations);
   opts->SetStringValue("mu_strategy", "adaptive");
   opts->SetStringValue("linear_solver", "mumps");
+  // AMD ordering: MUMPS' automatic choice (7) picks SCOTCH on large KKT systems, which segfaults in Debian 12's
+  // libscotch 7.0 (full 1° grid LP); the KKT matrices here are a few dense rows over many columns.
+  opts->SetIntegerValue("mumps_pivot_order", 0);
   opts->SetStringValue("jac_c_constant", "yes");
   opts->SetStringValue("jac_d_constant", "yes");
   opts->SetStringValue("hessian_constant", "yes");
+  opts->SetStringValue("mehrotra_algorithm", "yes");  // LP phase: predictor-corrector, fewer iterations
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
 
   OptimumResult result;
@@ -774,6 +778,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
         start.push_back(lp.mag[Eigen::Index(i)] * lp.u[i]);
       }
     }
+    opts->SetStringValue("mehrotra_algorithm", "no");
     opts->SetStringValue("jac_d_constant", "no");
     opts->SetStringValue("hessian_constant", "no");
     if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");

@@ -31,6 +31,7 @@ struct OptimumOptions {
   double tolerance = 1e-9;                      // Ipopt tol
   int max_iterations = 1000;
   int print_level = 0;                          // Ipopt print_level (0: silent)
+  int initial_points = 150;  // points of the first restricted LP, evenly spread (≥ grid size: every point)
 };
 
 struct OptimumResult {

@@ -104,6 +104,29 @@ TEST_P(CappedOptimum, DoubledGridIsTheSameGrid) {
 
 INSTANTIATE_TEST_SUITE_P(rendezvous_AtvCases, CappedOptimum, ::testing::ValuesIn(test::seed_case_files()));
 
+// Column generation against the full grid: with every point in the first restricted LP (T only: the whole LP
+// of the grid, nothing left to price) the optimum is the same within the pricing tolerance (1e-7 of the unit
+// price, i.e. ~1e-7 F) and Ipopt's; 1e-4 m/s on F ≈ 100–200 m/s covers both.
+TEST(rendezvous_OptimumCaps, ColumnGenerationEqualsTheFullGrid) {
+  for (const char* file : {"atv_case1_coplanar.json", "atv_case2_coplanar.json"}) {
+    const auto k = capped(file);
+    const LinearModel model(case_kappa(k.c));
+    std::vector<GridPoint> grid;  // 72 h at 4° (~4 200 points): the full LP is still solved in one piece
+    for (std::size_t j = 0; j < k.grid.size(); j += 4) grid.push_back(k.grid[j]);
+    for (const bool with_cap : {false, true}) {
+      OptimumOptions o;
+      o.components = k.c.optimum->components.value_or(default_optimum_components(k.c.mode));
+      if (with_cap) o.cap_per_burn_mps = k.split.strategy.max_burn_mps();
+      const auto cg = constrained_optimum(model, grid, k.c.b, o);
+      o.initial_points = int(grid.size());
+      const auto full = constrained_optimum(model, grid, k.c.b, o);
+      ASSERT_TRUE(cg.solved && full.solved) << file << ' ' << cg.solver_status << ' ' << full.solver_status;
+      EXPECT_EQ(full.rounds, 1) << file;
+      EXPECT_NEAR(cg.strategy.total_dv_mps(), full.strategy.total_dv_mps(), 1e-4) << file << " cap " << with_cap;
+    }
+  }
+}
+
 // Entries of the grid at one time with different revolutions are contradictory input.
 TEST(rendezvous_OptimumCaps, RejectsOneTimeInTwoRevolutions) {
   const auto k = capped("atv_case2_coplanar.json");

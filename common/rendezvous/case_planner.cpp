@@ -89,6 +89,7 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
   }
 
   out.chosen = out.base;
+  const std::string base_method = out.method;
   if (a.split_alpha || a.alpha_sweep > 0) {
     if (layout.empty()) input_error(file, "splitting needs application points (\"points\" or \"search\")");
     const WeightForm form = split_form_for(c, a.split_form);
@@ -126,8 +127,17 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
 
   if (c.propagate && a.propagate && !out.chosen.maneuvers.empty()) {
     const double u_rdv = c.rendezvous ? c.rendezvous->u_rad : 0.0;
-    out.propagation = propagate_strategy(c.orbit, u_rdv, c.b, out.chosen, model, c.propagation);
+    auto propagate = [&](const Strategy& s) { return propagate_strategy(c.orbit, u_rdv, c.b, s, model, c.propagation); };
+    out.propagation = propagate(out.chosen);
     out.propagation_j2 = c.propagation.j2;
+    // Every strategy of the run: the reference as printed, the base (search or given points), the chosen one.
+    if (out.reference && out.method != "reference") {
+      out.propagations.push_back({"reference", propagate(out.reference->strategy)});
+    }
+    if (out.method != base_method && !out.base.maneuvers.empty() && base_method != "reference") {
+      out.propagations.push_back({base_method, propagate(out.base)});
+    }
+    out.propagations.push_back({out.method, *out.propagation});
   }
 }
 
@@ -242,9 +252,22 @@ json case_plan_json(const CasePlanResult& r) {
                           {"relative_velocity_rtn_mps",
                            {p.relative_velocity_rtn_mps.x(), p.relative_velocity_rtn_mps.y(),
                             p.relative_velocity_rtn_mps.z()}},
+                          {"relative_speed_local_mps", p.relative_speed_local_mps},
+                          {"relative_velocity_local_mps",
+                           {p.relative_velocity_local_mps.x(), p.relative_velocity_local_mps.y(),
+                            p.relative_velocity_local_mps.z()}},
                           {"min_chaser_altitude_m", p.min_chaser_altitude_m},
                           {"start_time_s", p.start_time_s},
                           {"initial_phase_deg", math::rad_to_deg(p.initial_phase_rad)}};
+    json all = json::array();
+    for (const auto& [strategy, q] : r.propagations) {
+      all.push_back({{"strategy", strategy},
+                     {"miss_distance_m", q.miss_distance_m},
+                     {"relative_speed_mps", q.relative_speed_mps},
+                     {"relative_speed_local_mps", q.relative_speed_local_mps},
+                     {"min_chaser_altitude_m", q.min_chaser_altitude_m}});
+    }
+    out["propagations"] = all;
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rendezvous/bounds.hpp"
@@ -80,7 +81,9 @@ struct CasePlanResult {
   std::string method;  // search | points_<kind> | reference | split | optimal
   Strategy chosen;
   EquationResidual residual;  // of the chosen strategy
-  std::optional<PropagationResult> propagation;
+  std::optional<PropagationResult> propagation;  // of the chosen strategy
+  // Of every strategy of the run, by method name ("reference", "search", "points_…", "split", "optimal").
+  std::vector<std::pair<std::string, PropagationResult>> propagations;
   bool propagation_j2 = true;
   std::vector<std::string> messages;  // notes for the reader (one line each)
 };

@@ -184,6 +184,12 @@ PropagationResult propagate_strategy(const ReferenceOrbit& orbit, double u_rdv_r
   out.relative_speed_mps = dv.norm();
   out.miss_rtn_m = Vec3(dr.dot(f.radial), dr.dot(f.transversal), dr.dot(f.normal));
   out.relative_velocity_rtn_mps = Vec3(dv.dot(f.radial), dv.dot(f.transversal), dv.dot(f.normal));
+  const LocalFrame fc = local_frame(chaser);
+  const Vec3 vc = chaser.tail<3>();
+  const Vec3 vs = station.tail<3>();
+  out.relative_velocity_local_mps = Vec3(vc.dot(fc.radial) - vs.dot(f.radial), vc.dot(fc.transversal) - vs.dot(f.transversal),
+                                         vc.dot(f.normal) - vs.dot(f.normal));
+  out.relative_speed_local_mps = out.relative_velocity_local_mps.norm();
   out.min_chaser_altitude_m = min_radius - earth.radius_m;
   return out;
 }

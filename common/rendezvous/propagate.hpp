@@ -28,9 +28,14 @@ struct PropagationOptions {
 
 struct PropagationResult {
   double miss_distance_m = 0.0;      // |r_chaser − r_station| at rendezvous
-  double relative_speed_mps = 0.0;   // |v_chaser − v_station| at rendezvous (after an impulse at ψ = 0)
+  double relative_speed_mps = 0.0;   // |v_chaser − v_station| at rendezvous, inertial (after an impulse at ψ = 0)
   Eigen::Vector3d miss_rtn_m;        // chaser minus station in the station's (r̂, ĥ × r̂, ĥ) axes
   Eigen::Vector3d relative_velocity_rtn_mps;
+  // Chaser minus station velocity components each in its own local frame (radial, transversal; normal in the
+  // station's ĥ): the model's ΔV_r, ΔV_τ, ΔV_z. The inertial difference above also holds the rotation of the
+  // frame over the along-track miss (≈ v · miss / r), which this one does not.
+  Eigen::Vector3d relative_velocity_local_mps;
+  double relative_speed_local_mps = 0.0;
   double min_chaser_altitude_m = 0.0;  // lowest |r| − R_E of the chaser along the propagation
   double start_psi_rad = 0.0;          // time-to-go of the first impulse
   double start_time_s = 0.0;           // its time, relative to rendezvous (≤ 0)

@@ -105,8 +105,16 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
     const auto& p = out["propagation"];
     std::cout << "  propagated miss (" << (c.propagation.j2 ? "two-body + J2" : "two-body") << ")  "
               << fixed(p["miss_distance_m"].get<double>() / 1e3, 3) << " km, relative speed "
-              << fixed(p["relative_speed_mps"].get<double>(), 3) << " m/s, lowest chaser altitude "
+              << fixed(p["relative_speed_mps"].get<double>(), 3) << " m/s inertial, "
+              << fixed(p["relative_speed_local_mps"].get<double>(), 3) << " m/s in the local frames, lowest chaser altitude "
               << fixed(p["min_chaser_altitude_m"].get<double>() / 1e3, 1) << " km\n";
+    Table t({"strategy", "miss (km)", "rel. speed inertial (m/s)", "rel. speed local (m/s)", "lowest alt. (km)"});
+    for (const auto& q : out["propagations"]) {
+      t.add_row({q["strategy"].get<std::string>(), fixed(q["miss_distance_m"].get<double>() / 1e3, 3),
+                 fixed(q["relative_speed_mps"].get<double>(), 3), fixed(q["relative_speed_local_mps"].get<double>(), 3),
+                 fixed(q["min_chaser_altitude_m"].get<double>() / 1e3, 1)});
+    }
+    t.print(std::cout);
   }
   if (out.contains("alpha_sweep")) {
     std::cout << "\nAlpha sweep (form " << out["alpha_sweep"]["form"].get<std::string>() << ")\n";

@@ -70,6 +70,12 @@ def main():
                     failures.append(f"case 2 optimum F {f_svc} > 197.5 m/s")
                 if abs(f_svc - f_cli) > 1e-9 * abs(f_cli):
                     failures.append(f"service F {f_svc} != CLI F {f_cli}")
+                # Validation by propagation of every strategy (reference, base, optimum), same as the CLI.
+                props = {q["strategy"]: q["miss_distance_m"] for q in svc.get("propagations", [])}
+                cli_props = {q["strategy"]: q["miss_distance_m"] for q in cli.get("propagations", [])}
+                print(f"propagated miss (km): " + ", ".join(f"{k} {v / 1e3:.3f}" for k, v in props.items()))
+                if set(props) != {"reference", "search", "optimal"} or props != cli_props:
+                    failures.append(f"propagations: service {props} vs CLI {cli_props}")
                 if svc.get("status") != "OK" or svc.get("method") != "optimal":
                     failures.append(f"unexpected status/method: {svc.get('status')} {svc.get('method')}")
 

@@ -38,21 +38,26 @@ TEST(rendezvous_Propagation, MissIsSecondOrderInTheDeviation) {
   PropagationOptions opt;
   opt.j2 = false;
   double previous = 0.0;
+  double previous_speed = 0.0;
   for (double eps : {1.0, 0.1, 0.01}) {
     const DeviationVector b = eps * c.b;
     const auto s = solve_strategy(model, c.points, b);
     const auto r = propagate_strategy(c.orbit, c.rendezvous->u_rad, b, s.strategy, model, opt);
     std::cout << "  eps " << eps << ": miss " << r.miss_distance_m << " m, relative speed " << r.relative_speed_mps
-              << " m/s\n";
+              << " m/s inertial, " << r.relative_speed_local_mps << " m/s local\n";
     if (previous > 0.0) {
       EXPECT_GT(r.miss_distance_m, previous / 200.0);
       EXPECT_LT(r.miss_distance_m, previous / 50.0);
+      EXPECT_GT(r.relative_speed_local_mps, previous_speed / 200.0);
+      EXPECT_LT(r.relative_speed_local_mps, previous_speed / 50.0);
     }
     previous = r.miss_distance_m;
+    previous_speed = r.relative_speed_local_mps;
   }
 }
 
-// The seed strategies, propagated with J2: the miss is reported and bounded by the linear theory's order,
+// The seed strategies, propagated with J2: the miss and relative speed are reported and bounded by the linear
+// theory's order,
 // 3 ε |Δτ| with ε = max(e, |Δa|/a) of the chaser's initial relative orbit and |Δτ| = |B₄|/n the along-track
 // distance the strategy corrects (the constant 3 covers the second-order coefficients of vis-viva).
 TEST(rendezvous_Propagation, SeedStrategiesMissWithinTheLinearTheorysOrder) {
@@ -66,10 +71,17 @@ TEST(rendezvous_Propagation, SeedStrategiesMissWithinTheLinearTheorysOrder) {
     const double along = std::abs(c.b[3]) / c.orbit.mean_motion_rad_per_s();
     std::cout << "  " << file << ": miss " << r.miss_distance_m / 1e3 << " km (rtn " << r.miss_rtn_m.transpose() / 1e3
               << " km), relative speed " << r.relative_speed_mps << " m/s, bound " << 3 * eps * along / 1e3
-              << " km, initial phase " << r.initial_phase_rad * 180 / M_PI << " deg, min altitude "
+              << " km, local relative speed " << r.relative_speed_local_mps << " m/s (bound " << 3 * eps * s.strategy.total_dv_mps()
+              << "), eps " << eps << ", initial phase " << r.initial_phase_rad * 180 / M_PI << " deg, min altitude "
               << r.min_chaser_altitude_m / 1e3 << " km\n";
     EXPECT_TRUE(std::isfinite(r.miss_distance_m));
     EXPECT_LT(r.miss_distance_m, 3.0 * eps * along);
+    // Velocities in each body's local frame (the model's ΔV_r, ΔV_τ, ΔV_z; the inertial difference is mostly
+    // the frame's rotation over the miss, v · miss / r): each impulse acts on an orbit that is off the
+    // reference by O(ε), so its linear effect is wrong by O(ε |Δv|); the same constant 3 over F.
+    EXPECT_LT(r.relative_speed_local_mps, 3.0 * eps * s.strategy.total_dv_mps());
+    EXPECT_NEAR(r.relative_speed_mps, c.orbit.speed_mps() * r.miss_distance_m / c.orbit.semi_major_axis_m,
+                0.2 * r.relative_speed_mps);
     EXPECT_LT(r.start_time_s, 0.0);
     // The implied initial phase (chaser behind) is the seed's stated phasing (30.7°, 29.5°) to within the
     // free drift's O(ε) error over the ≈ 11 rad it drifts (≈ 0.3 rad).

@@ -192,10 +192,29 @@ def main():
                f"Optimum over the case's grid ({opt['optimum']['grid_points']} points, components "
                f"{opt['optimum']['components']}), Ipopt; wall times of the whole CLI run.", "",
                table(["strategy", "F (m/s)", "largest burn (m/s)", "burns", "wall (s)"], rows), ""]
-        if "propagation" in opt:
-            md += [f"Propagated (two-body + J2) miss of the uncapped optimum: "
-                   f"{opt['propagation']['miss_distance_m'] / 1e3:.3f} km at "
-                   f"{f3(opt['propagation']['relative_speed_mps'])} m/s relative speed.", ""]
+        # Validation by propagation of every strategy: the reference, the search, the split (κ fitted, first
+        # form) and the optimum uncapped / capped at the last split's largest burn.
+        runs = [(q["strategy"], q) for q in opt.get("propagations", []) if q["strategy"] != "optimal"]
+        runs += [("split α = 0.5" + (f", form {sf['split']['form']}" if sf.get("split") else ""), q)
+                 for _, _, _, sf in splits[:1] for q in sf.get("propagations", []) if q["strategy"] == "split"]
+        runs += [("optimum, uncapped", q) for q in opt.get("propagations", []) if q["strategy"] == "optimal"]
+        runs += [(f"optimum, cap {f3(cap)} m/s", q) for q in capped.get("propagations", []) if q["strategy"] == "optimal"]
+        if runs:
+            md += ["### Validation by propagation (two-body + J2, κ fitted)", "",
+                   "From the initial relative state the linear free drift of B gives at each strategy's first burn. "
+                   "Misses are the open-loop error of a first-order theory over ~46 revolutions (they scale with the "
+                   "square of B: tests/unit/rendezvous/propagate_test.cpp). The inertial relative speed is mostly "
+                   "the rotation of the local frame over the miss (≈ v · miss / r); the local one compares each "
+                   "body's own radial / transversal / normal velocity (the model's ΔV rows). The lowest chaser "
+                   "altitude shows what the linear problem does not see: the chaser starts low, and strategies "
+                   "that raise it late (the split's second half, an optimum whose first burns come revolutions "
+                   "later) fly lower, below 0 km not at all — such an optimum needs an altitude constraint or "
+                   "windows that keep the early burns.", "",
+                   table(["strategy", "miss (km)", "relative speed inertial (m/s)", "relative speed local (m/s)",
+                          "lowest chaser altitude (km)"],
+                         [[name, f"{q['miss_distance_m'] / 1e3:.3f}", f3(q["relative_speed_mps"]),
+                           f3(q["relative_speed_local_mps"]), f"{q['min_chaser_altitude_m'] / 1e3:.1f}"]
+                          for name, q in runs]), ""]
     md += ["## Summary: capped optimum against the seed's split strategies", "",
            table(["case", "seed table", "seed F (m/s)", "optimum F (m/s)", "difference (m/s)"], summary), ""]
     os.makedirs(os.path.dirname(a.out), exist_ok=True)

@@ -24,9 +24,11 @@ void Executive::hold_at(const math::Quat& q_B_L, double t_s, std::string id) {
 }
 
 std::variant<Plan, std::string> Executive::plan(const ManeuverRequest& request, double t_now_s) const {
-  if (const auto b = busy()) return "maneuver " + *b + " is in progress; abort it first";
+  if (busy()) return busy_reason();
   auto resolved = resolve(request, hold_q_B_L_, t_now_s, options_.control_dt_s, ephemeris_, options_.envelope);
   if (auto* reason = std::get_if<std::string>(&resolved)) return *reason;
+  if (std::get<ResolvedRequest>(resolved).algorithm != "eigenaxis")
+    return "algorithm " + request.algorithm + " is planned by the optimal planner, not the executive";
   Plan p;
   p.request = std::get<ResolvedRequest>(resolved);
   planning::EigenaxisRequest r;
@@ -35,9 +37,11 @@ std::variant<Plan, std::string> Executive::plan(const ManeuverRequest& request, 
   r.t0_s = p.request.t0_s;
   r.duration_s = p.request.duration_s;
   try {
-    p.path = std::make_shared<const planning::EigenaxisManeuver>(r, model_, ephemeris_);
-    p.samples = p.path->sample(options_.plan_sample_dt_s);
-    const double propellant = p.path->predicted_propellant_kg();
+    const auto path = std::make_shared<const planning::EigenaxisManeuver>(r, model_, ephemeris_);
+    p.reference = [path](double t) { return path->at(t); };
+    p.samples = path->sample(options_.plan_sample_dt_s);
+    const double propellant = path->predicted_propellant_kg();
+    p.detail = "eigenaxis";
     p.screening = screen(p.samples, propellant, propellant, thresholds_);
   } catch (const std::invalid_argument& e) {
     return std::string("cannot plan: ") + e.what();
@@ -46,18 +50,32 @@ std::variant<Plan, std::string> Executive::plan(const ManeuverRequest& request, 
 }
 
 std::optional<std::string> Executive::busy() const {
+  if (planning_) return planning_;
   if (plan_) return plan_->request.id;
   return std::nullopt;
 }
 
+void Executive::begin_planning(const std::string& id) {
+  if (busy()) throw std::logic_error("a maneuver is already in progress");
+  planning_ = id;
+}
+
+void Executive::end_planning() { planning_.reset(); }
+
+std::string Executive::busy_reason() const {
+  if (planning_) return "maneuver " + *planning_ + " is being planned; abort it first";
+  if (plan_) return "maneuver " + plan_->request.id + " is in progress; abort it first";
+  return "";
+}
+
 void Executive::commit(Plan plan) {
-  if (plan_) throw std::logic_error("a maneuver is already in progress");
+  if (busy()) throw std::logic_error("a maneuver is already in progress");
   plan_ = std::move(plan);
   started_ = false;
 }
 
 std::optional<std::string> Executive::hold(const std::string& id, const std::string& attitude, double t_now_s) {
-  if (const auto b = busy()) return "maneuver " + *b + " is in progress; abort it first";
+  if (busy()) return busy_reason();
   math::Quat target = hold_q_B_L_;
   if (!attitude.empty()) {
     try {
@@ -74,6 +92,12 @@ std::optional<std::string> Executive::hold(const std::string& id, const std::str
 }
 
 std::variant<std::string, std::string> Executive::abort(const std::string& id, double t_now_s) {
+  if (planning_) {
+    const std::string aborted = *planning_;
+    planning_.reset();
+    hold_at(last_.q_B_L, t_now_s, id);
+    return std::variant<std::string, std::string>(std::in_place_index<0>, aborted);
+  }
   if (!plan_) return std::variant<std::string, std::string>(std::in_place_index<1>, "nothing to abort");
   const std::string aborted = plan_->request.id;
   plan_.reset();
@@ -98,7 +122,7 @@ TickReference Executive::at_tick(double t_s) {
     out.events.push_back({EventKind::kCompleted, id});
   }
   out.maneuvering = plan_ && started_;
-  out.reference = out.maneuvering ? plan_->path->at(t_s) : hold_->at(t_s);
+  out.reference = out.maneuvering ? plan_->reference(t_s) : hold_->at(t_s);
   out.context_id = context_id_;
   last_ = out.reference;
   return out;

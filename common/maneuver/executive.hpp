@@ -3,6 +3,7 @@
 // flies a committed plan from its start to its end and then holds the final attitude (DESIGN §8, §11).
 // A hold is the degenerate eigenaxis maneuver (angle 0): its reference carries the inverse-dynamics
 // feed-forward of holding in LVLH against gravity gradient and aero.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,9 +18,10 @@ namespace gnc::maneuver {
 
 struct Plan {
   ResolvedRequest request;
-  std::shared_ptr<const planning::EigenaxisManeuver> path;
+  std::function<planning::ReferencePoint(double t_s)> reference;  // eigenaxis or optimal path, [t0, tf]
   trajectory::Trajectory samples;  // the planned path every sample_dt (plan message, screening)
   Screening screening;
+  std::string detail;              // how it was planned (optimal: solver and closed-loop figures), one line
   double t0_s() const { return request.t0_s; }
   double tf_s() const { return request.t0_s + request.duration_s; }
 };
@@ -48,11 +50,18 @@ class Executive {
   Executive(const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& ephemeris, const thermal::SsvThresholds& thresholds,
             const math::Quat& initial_q_B_L, std::string initial_id, const ExecutiveOptions& options);
 
-  // Validates, plans and screens; changes nothing. Returns the reason when it cannot be flown.
+  // Eigenaxis: validates, plans and screens; changes nothing. Returns the reason when it cannot be flown.
+  // (OPM/TCOPM are planned off the logic thread by OptimalPlanner and committed here.)
   std::variant<Plan, std::string> plan(const ManeuverRequest& request, double t_now_s) const;
-  // The maneuver waiting for its start or flying, if any.
+  // The maneuver being planned (optimal, in a worker), waiting for its start or flying, if any.
   std::optional<std::string> busy() const;
-  // Schedules a plan from plan(); it starts at its t0 (throws std::logic_error when busy).
+  std::string busy_reason() const;  // why a new maneuver or hold is refused (empty when not busy)
+  // The maneuver being planned, if any. While planning, the executive keeps flying its hold; hold() and a second
+  // maneuver are refused (busy); abort() ends the planning and returns its id (the caller cancels the solve).
+  const std::optional<std::string>& planning() const { return planning_; }
+  void begin_planning(const std::string& id);  // throws std::logic_error when busy
+  void end_planning();
+  // Schedules a plan from plan() or the optimal planner; it starts at its t0 (throws std::logic_error when busy).
   void commit(Plan plan);
   // Holds `attitude` (default: the current reference attitude) from the next tick; returns the reason when
   // refused (a maneuver is in progress; the target is more than the envelope's tolerance away).
@@ -74,6 +83,7 @@ class Executive {
   thermal::SsvThresholds thresholds_;
   ExecutiveOptions options_;
   std::optional<Plan> plan_;
+  std::optional<std::string> planning_;
   bool started_ = false;
   std::unique_ptr<planning::EigenaxisManeuver> hold_;
   math::Quat hold_q_B_L_;

@@ -1,5 +1,6 @@
 #include "maneuver/request.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -15,15 +16,16 @@ std::string number(double v) {
 
 }  // namespace
 
+bool is_optimal(const std::string& algorithm) { return algorithm == "opm" || algorithm == "tcopm"; }
+
 std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& r, const math::Quat& current_q_B_L, double t_now_s,
-                                                   double dt_s, const ephem::EphemerisModel& ephemeris, const Envelope& env) {
+                                                   double dt_s, const ephem::EphemerisModel& ephemeris, const Envelope& env,
+                                                   double now_lead_s) {
   ResolvedRequest out;
   out.id = r.id;
   if (r.id.empty()) return std::string("command id is empty");
   if (r.algorithm != "eigenaxis" && r.algorithm != "opm" && r.algorithm != "tcopm")
     return "unknown algorithm '" + r.algorithm + "' (expected eigenaxis, opm or tcopm)";
-  if (r.algorithm != "eigenaxis")
-    return "algorithm '" + r.algorithm + "' is not available in this release (the optimal planners are not built yet)";
   out.algorithm = r.algorithm;
   try {
     out.to = frames::parse_attitude(r.to_attitude);
@@ -46,7 +48,7 @@ std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& r, con
 
   const double earliest = t_now_s + dt_s;
   if (r.start == "now") {
-    out.t0_s = earliest;
+    out.t0_s = std::max(earliest, t_now_s + now_lead_s);
   } else if (r.start == "orbit-noon") {
     out.t0_s = ephemeris.next_orbit_noon(earliest);
   } else if (r.start.rfind("t=", 0) == 0) {
@@ -60,6 +62,7 @@ std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& r, con
   } else {
     return "unknown start '" + r.start + "' (expected now, orbit-noon or t=SECONDS)";
   }
+  if (is_optimal(out.algorithm)) return out;  // envelope: a constraint of the NLP, checked by OptimalPlanner
   // Eigenaxis peak rate relative to LVLH for the 10/80/10 profile: θ / (0.9 T).
   const double angle_deg = math::rad_to_deg(math::attitude_error_rad(out.from.q_B_L(), out.to.q_B_L()));
   const double peak_deg_per_s = angle_deg / (0.9 * out.duration_s);

@@ -33,10 +33,14 @@ struct ResolvedRequest {
   double duration_s = 0.0;
 };
 
-// Resolves the start ("now" = the next tick, "orbit-noon" = the first noon at or after it, "t=S" absolute sim
-// seconds, not in the past) and checks every field. Returns the reason when the request cannot be flown.
+bool is_optimal(const std::string& algorithm);  // opm | tcopm (planned by maneuver::OptimalPlanner)
+
+// Resolves the start ("now" = the next tick, or `now_lead_s` after now when that is later — the optimal planners
+// need the time of their solve; "orbit-noon" = the first noon at or after the next tick; "t=S" absolute sim seconds,
+// not in the past) and checks every field. Returns the reason when the request cannot be flown. The eigenaxis peak
+// rate is checked here; the optimal planners' envelope, duration and torque limits by OptimalPlanner::prepare().
 std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& request, const math::Quat& current_q_B_L,
                                                    double t_now_s, double control_dt_s, const ephem::EphemerisModel& ephemeris,
-                                                   const Envelope& envelope);
+                                                   const Envelope& envelope, double now_lead_s = 0.0);
 
 }  // namespace gnc::maneuver

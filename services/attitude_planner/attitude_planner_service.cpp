@@ -94,6 +94,7 @@ void AttitudePlannerService::handle(const gnc::GroundCommand& c) {
       return;
     }
     case gnc::GROUND_ABORT: {
+      const bool planning = executive_->planning().has_value();
       const auto result = executive_->abort(id, t_now_);
       if (result.index() == 1) {
         ++counters_.commands_rejected;
@@ -102,7 +103,8 @@ void AttitudePlannerService::handle(const gnc::GroundCommand& c) {
       }
       ++counters_.commands_accepted;
       ack(id, gnc::ACK_ACCEPTED);
-      ack(std::get<0>(result), gnc::ACK_ABORTED, "aborted by " + id);
+      if (planning) worker_.cancel();  // the solve stops at its next iteration; its outcome is dropped
+      ack(std::get<0>(result), gnc::ACK_ABORTED, "aborted by " + id + (planning ? " while planning; solve cancelled" : ""));
       ack(id, gnc::ACK_COMPLETED, "holding the attitude of the abort");
       log_.info("maneuver " + std::get<0>(result) + " aborted");
       return;
@@ -118,18 +120,24 @@ void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
   const std::string id = c.command_id().to_string();
   maneuver::ManeuverRequest r{id, c.from_attitude().to_string(), c.to_attitude().to_string(), c.algorithm().to_string(),
                               c.duration_min(), c.start().to_string()};
-  if (const auto b = executive_->busy()) {
+  if (executive_->busy()) {  // one maneuver at a time: a second one while planning or flying is rejected
     ++counters_.commands_rejected;
-    ack(id, gnc::ACK_REJECTED, "maneuver " + *b + " is in progress; abort it first");
+    ack(id, gnc::ACK_REJECTED, executive_->busy_reason());
     return;
   }
   // Validation first (REJECTED), then planning (FAILED if the planner cannot produce a plan).
   maneuver::ExecutiveOptions eo;
   const auto model = bus::make_ephemeris_model(config_.orbit, scenario_);
-  const auto resolved = maneuver::resolve(r, executive_->current_q_B_L(), t_now_, dt_s_, model, eo.envelope);
+  const bool optimal = maneuver::is_optimal(r.algorithm);
+  const auto resolved = maneuver::resolve(r, executive_->current_q_B_L(), t_now_, dt_s_, model, eo.envelope,
+                                          optimal ? options_.optimal.now_lead_s : 0.0);
   if (const auto* reason = std::get_if<std::string>(&resolved)) {
     ++counters_.commands_rejected;
     ack(id, gnc::ACK_REJECTED, *reason);
+    return;
+  }
+  if (optimal) {
+    start_optimal(std::get<maneuver::ResolvedRequest>(resolved), r.start == "now");
     return;
   }
   ++counters_.commands_accepted;
@@ -151,15 +159,70 @@ void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
   executive_->commit(std::move(plan));
 }
 
+void AttitudePlannerService::start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now) {
+  auto prepared = optimal_->prepare(r, start_is_now);
+  if (const auto* reason = std::get_if<std::string>(&prepared)) {
+    ++counters_.commands_rejected;
+    ack(r.id, gnc::ACK_REJECTED, *reason);
+    return;
+  }
+  auto job = std::get<maneuver::OptimalJob>(std::move(prepared));
+  ++counters_.commands_accepted;
+  ack(r.id, gnc::ACK_ACCEPTED);
+  const std::string what = optimal_->describe(job);
+  ack(r.id, gnc::ACK_PLANNING, what);
+  log_.info("planning " + r.id + ": " + what);
+  executive_->begin_planning(r.id);
+  worker_.start(r.id, [this, job = std::move(job)](const std::atomic<bool>* cancel) {
+    return optimal_->run(job, [this] { return sim_now_.load(); }, cancel);
+  });
+}
+
+void AttitudePlannerService::finish_optimal() {
+  auto outcome = worker_.take();
+  if (!outcome) return;
+  if (executive_->planning() != outcome->id) return;  // aborted meanwhile
+  executive_->end_planning();
+  optimal_->remember(*outcome);
+  std::ostringstream figures;
+  figures.precision(3);
+  figures << "solve " << outcome->solve_s << " s + screen " << outcome->screen_s << " s wall"
+          << (outcome->warm ? " (warm)" : " (cold)");
+  if (!outcome->plan) {
+    ++counters_.commands_rejected;
+    ack(outcome->id, gnc::ACK_REJECTED, outcome->reason);
+    log_.info("plan " + outcome->id + " rejected after " + figures.str());
+    return;
+  }
+  auto& plan = *outcome->plan;
+  if (plan.t0_s() < t_now_ + dt_s_ - 1e-9) {  // the worker checked against the sim time it saw; the clock moved on
+    ++counters_.commands_rejected;
+    ack(outcome->id, gnc::ACK_REJECTED, "the start t=" + std::to_string(plan.t0_s()) + " s passed while the plan was screened");
+    return;
+  }
+  publish_plan(plan);
+  std::ostringstream ready;
+  ready.precision(4);
+  ready << "start t=" << plan.t0_s() << " s, " << plan.request.duration_s / 60.0 << " min; " << plan.screening.verdict;
+  ack(outcome->id, gnc::ACK_PLAN_READY, ready.str());
+  log_.info("plan " + outcome->id + ": " + ready.str() + "; " + plan.detail);
+  executive_->commit(std::move(plan));
+}
+
 void AttitudePlannerService::on_ephemeris(const gnc::EphemerisState& e) {
   ++counters_.samples_in;
   t_now_ = e.header().stamp().t_s();
+  sim_now_ = t_now_;
   log_.set_sim_time(t_now_);
   if (!executive_) {
     scenario_ = bus::scenario_of(e);
     dt_s_ = 1.0 / e.control_rate_hz();
     maneuver::ExecutiveOptions eo;
     eo.control_dt_s = dt_s_;
+    auto oo = options_.optimal;
+    oo.control_rate_hz = e.control_rate_hz();
+    optimal_ = std::make_unique<maneuver::OptimalPlanner>(spacecraft::make_spacecraft_model(config_),
+                                                          bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal, oo);
     executive_ = std::make_unique<maneuver::Executive>(spacecraft::make_spacecraft_model(config_),
                                                        bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal,
                                                        frames::parse_attitude(options_.initial_hold).q_B_L(),
@@ -198,8 +261,12 @@ int AttitudePlannerService::run() {
   while (!bus::shutdown_requested()) {
     events_.run_for(std::chrono::milliseconds(20));
     auto logic = events_.hold();
+    if (executive_) finish_optimal();
     std::string detail = "idle";
-    if (executive_) detail = executive_->busy() ? "maneuver " + *executive_->busy() : "holding";
+    if (executive_)
+      detail = executive_->planning() ? "planning " + *executive_->planning()
+               : executive_->busy()   ? "maneuver " + *executive_->busy()
+                                      : "holding";
     health_->update("RUNNING", t_now_, counters_, detail);
   }
   log_.info("shutting down");

@@ -5,6 +5,7 @@
 // before it flies.
 //
 // Topics: in ephemeris/state, ground/command; out attitude/command, plan/maneuver, ground/ack, system/health.
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <set>
@@ -23,11 +24,13 @@
 #include "gnc_groundPubSubTypes.h"
 #include "gnc_planPubSubTypes.h"
 #include "maneuver/executive.hpp"
+#include "maneuver/optimal_planner.hpp"
 
 namespace gnc::services {
 
 struct AttitudePlannerOptions {
   std::string initial_hold = "+XVV";
+  maneuver::OptimalOptions optimal;  // OPM/TCOPM: solver, screening and start-time rules
 };
 
 class AttitudePlannerService {
@@ -40,6 +43,8 @@ class AttitudePlannerService {
   void on_ground_command(const gnc::GroundCommand& c);
   void handle(const gnc::GroundCommand& c);
   void handle_maneuver(const gnc::GroundCommand& c);
+  void start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now);
+  void finish_optimal();  // main loop: the worker's outcome, if any
   void ack(const std::string& id, gnc::AckState state, const std::string& reason = "");
   void publish_plan(const maneuver::Plan& plan);
 
@@ -63,6 +68,11 @@ class AttitudePlannerService {
   std::vector<gnc::GroundCommand> before_first_tick_;
   std::set<std::string> seen_commands_;
   std::uint64_t seq_ = 0, plan_seq_ = 0;
+
+  // OPM/TCOPM: solved off the logic lock in worker_ (declared last: destroyed, i.e. cancelled and joined, first).
+  std::unique_ptr<maneuver::OptimalPlanner> optimal_;
+  std::atomic<double> sim_now_{0.0};  // t_now_ for the worker
+  maneuver::PlanningWorker worker_{[this] { events_.wake(); }};
 };
 
 }  // namespace gnc::services

@@ -1,0 +1,2 @@
+gnc_unit_test(maneuver_tests optimal_planner_test.cpp)
+target_link_libraries(maneuver_tests PRIVATE gnc_maneuver gnc_config)

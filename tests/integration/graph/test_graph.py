@@ -28,9 +28,11 @@ import time
 import uuid
 
 # One DDS domain per case, so that cases can run in parallel with each other and with other tests.
-DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44}
+DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44, "opm": 55,
+           "optimal_reject_abort": 56}
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
+WATCHDOG_OVERRIDE_S = {"opm": 420}   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
 EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
 ATTEMPTS = 3
@@ -161,9 +163,21 @@ class Case:
         self.orbit = Orbit(self.repo)
 
     # --- launcher ---
-    def start_graph(self, *extra):
+    def graph_with_planner_args(self, *args):
+        """A copy of default.json in the temp dir whose attitude planner gets extra arguments."""
+        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
+            graph = json.load(f)
+        for svc in graph["services"]:
+            if svc["name"] == "attitude-planner":
+                svc["args"] = list(svc.get("args", [])) + list(args)
+        path = os.path.join(self.tmp, "graph.json")
+        with open(path, "w") as f:
+            json.dump(graph, f)
+        return path
+
+    def start_graph(self, *extra, graph=None):
         argv = [os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
-                os.path.join(self.repo, "deploy", "graph", "default.json"), "--domain", str(self.domain),
+                graph or os.path.join(self.repo, "deploy", "graph", "default.json"), "--domain", str(self.domain),
                 "--bin-dir", self.bin_dir, "--log-dir", self.log_dir, "--pid-file", self.pid_file, "--quiet",
                 "--stop-timeout", "5", *extra]
         log(f"{self.name}: domain {self.domain}, temp dir {self.tmp}")
@@ -720,8 +734,175 @@ def case_thermal_restart(c):
     c.stop_graph()
 
 
+def ack_index(events, cmd_id, state):
+    return next((i for i, e in enumerate(events) if e.get("event") == "ack" and e.get("command_id") == cmd_id
+                 and e.get("state") == state), None)
+
+
+def case_opm(c):
+    """(e) OPM +XVV -> -XVV in 93 min from orbit noon at beta = 0, lockstep.
+
+    The solve runs in the planner's worker thread: the clock keeps ticking between PLANNING and PLAN_READY and no
+    service loses liveliness. The plan (predicted = closed-loop propellant of the planner's screening, the
+    eigenaxis figure beside it) is published before EXECUTING, and any predicted alarm of it too. The pending plan is
+    then aborted and the same maneuver commanded again: that re-plan is warm-started (its PLANNING detail says so).
+    The re-planned maneuver flies to COMPLETED:
+    - final attitude within 0.5 deg of -XVV: the planner's screening already rejects plans whose closed-loop end
+      error (the same actuator-simulator core, same model) exceeds 0.5 deg, the issue 5 re-integration limit;
+    - propellant used within 10 % of the plan's closed-loop prediction: the graph flies that same core at the same
+      rate; what differs is the state at the start (the vehicle arrives from a hold with its residual error, not
+      exactly on the reference) and PWM phasing;
+    - propellant used <= 0.25 x the eigenaxis figure: the issue's target is <= 0.10 x eigenaxis for the *plan*;
+      closed loop, minimum on-times and the controller's corrections of the open-loop-unstable motion add to the
+      planned L1 cost (the library measured 1.87 kg flown for 1.16 kg planned, x1.6, i.e. ~0.16 x eigenaxis for a
+      0.10 plan), so 0.25 still demands a four-fold saving over the eigenaxis while tolerating that overhead."""
+    o = c.orbit
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(5.0, 60)
+    args = ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start", "orbit-noon"]
+    first = c.new_id("opm")
+    rc, out = c.command(w, args, first, timeout_s=60)
+    check(rc == 0, f"opm maneuver exited {rc}, expected 0 (accepted)")
+    planning = w.wait_ack(first, "PLANNING", 30)
+    check("cold" in planning["reason"], f"first OPM PLANNING detail does not say cold: {planning['reason']}")
+    ready = w.wait(f"PLAN_READY or REJECTED of {first}", lambda ev: next(
+        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == first
+         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 120)
+    check(ready["state"] == "PLAN_READY", f"the OPM was rejected: {ready['reason']}")
+    check(ready["t_s"] > planning["t_s"], f"the sim clock stood still while solving: PLANNING at t={planning['t_s']}, "
+          f"PLAN_READY at t={ready['t_s']}")
+    log(f"cold OPM: PLANNING t={planning['t_s']} -> PLAN_READY t={ready['t_s']} (sim clock ran "
+        f"{ready['t_s'] - planning['t_s']:.1f} s during solve + screening): {ready['reason']}")
+    plan1 = w.wait("the first plan", lambda ev: next((e for e in ev if e.get("event") == "plan"
+                                                       and e["plan_id"] == first), None), 20)
+    # abort the pending plan (it waits for noon) and command the same maneuver again: a warm re-plan
+    rc, _ = c.command(w, ["abort"], c.new_id("abort"), timeout_s=30)
+    check(rc == 0, f"abort of the pending OPM exited {rc}")
+    w.wait_ack(first, "ABORTED", 30)
+    cmd = c.new_id("opm")
+    rc, out = c.command(w, args, cmd, timeout_s=60)
+    check(rc == 0, f"opm re-plan exited {rc}, expected 0 (accepted)")
+    planning2 = w.wait_ack(cmd, "PLANNING", 30)
+    check("warm" in planning2["reason"] and first in planning2["reason"],
+          f"the re-plan of the same maneuver is not warm-started from {first}: {planning2['reason']}")
+    ready2 = w.wait(f"PLAN_READY or REJECTED of {cmd}", lambda ev: next(
+        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
+         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 120)
+    check(ready2["state"] == "PLAN_READY", f"the warm OPM re-plan was rejected: {ready2['reason']}")
+    log(f"warm OPM: PLANNING t={planning2['t_s']} -> PLAN_READY t={ready2['t_s']}: {ready2['reason']}")
+    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
+                                               None), 20)
+    noon, duration = plan["start_t_s"], plan["duration_s"]
+    k = round(noon / o.period_s)
+    check(k >= 1 and abs(noon - k * o.period_s) < 30, f"orbit-noon start at t={noon} s is not a noon")
+    check(noon == plan1["start_t_s"], f"the re-plan starts at t={noon}, the first plan at {plan1['start_t_s']}")
+    check(abs(duration - 93 * 60) < 1e-6, f"plan duration {duration} s, expected 5580")
+    check(plan["algorithm"] == "opm", f"plan algorithm {plan['algorithm']}")
+    predicted, eig = plan["predicted_propellant_kg"], plan["eigenaxis_propellant_kg"]
+    check(0 < predicted < eig, f"predicted {predicted} kg is not below the eigenaxis {eig} kg")
+    log(f"plan: start t={noon} s, predicted (closed loop) {predicted:.3f} kg, eigenaxis {eig:.3f} kg "
+        f"(ratio {predicted / eig:.3f}); {plan['screening']}")
+    done = w.wait_ack(cmd, "COMPLETED", 380)
+    ev = w.events()
+    i_plan = next(i for i, e in enumerate(ev) if e.get("event") == "plan" and e["plan_id"] == cmd)
+    i_exec = ack_index(ev, cmd, "EXECUTING")
+    check(i_exec is not None and i_plan < i_exec, "the plan was not published before EXECUTING")
+    if plan["rate_ssv"] or plan["dwell_ssv"]:
+        i_pred = next((i for i, e in enumerate(ev) if e.get("event") == "alarm" and e["predicted"]
+                       and e["maneuver_id"] == cmd), None)
+        check(i_pred is not None and i_pred < i_exec, "the plan predicts an SSV but no predicted alarm came before EXECUTING")
+        log(f"predicted alarms before EXECUTING: {[(e['kind'], e['state']) for e in ev if e.get('event') == 'alarm' and e['predicted'] and e['maneuver_id'] == cmd]}")
+    check_lifecycle(w.acks(cmd), cmd)
+    check(abs(done["t_s"] - (noon + duration)) <= 5, f"COMPLETED at t={done['t_s']} s, the plan ends at {noon + duration}")
+    end = w.wait("attitude after the end", lambda ev: next(
+        (e for e in ev if e.get("event") == "attitude" and e["t_s"] >= noon + duration), None), 30)
+    check(end["t_s"] <= noon + duration + EVERY_S + 1, f"no attitude line near the end (first at t={end['t_s']})")
+    err = angle_deg(quat_from_ypr(end["yaw_deg"], end["pitch_deg"], end["roll_deg"]), quat_from_ypr(180, 0, 0))
+    before = attitude_at_or_before(w, noon)
+    check(before is not None and before["t_s"] >= noon - EVERY_S - 1, "no attitude line at the maneuver start")
+    used = end["propellant_kg"] - before["propellant_kg"]
+    log(f"flown: final attitude {err:.3f} deg from -XVV; propellant {used:.3f} kg (predicted {predicted:.3f} kg, "
+        f"{100 * (used / predicted - 1):+.1f} %; eigenaxis {eig:.3f} kg, ratio {used / eig:.3f})")
+    check(err <= 0.5, f"final attitude {err:.3f} deg from -XVV (limit 0.5)")
+    check(abs(used - predicted) <= 0.10 * predicted, f"propellant used {used:.3f} kg is not within 10 % of the "
+          f"predicted {predicted:.3f} kg")
+    check(used <= 0.25 * eig, f"propellant used {used:.3f} kg is above 0.25 x the eigenaxis {eig:.3f} kg")
+    lost = [e for e in w.events("liveliness") if not e["alive"]]
+    check(not lost, f"liveliness lost during the OPM: {lost}")
+    c.stop_graph()
+
+
+def case_optimal_reject_abort(c):
+    """(f) Invalid OPM/TCOPM requests are REJECTED with the library's reason before any solve; while an OPM is
+    planning (a deliberately slow solve: the planner is given 8 perturbed starts per direction on 300 segments) the
+    planner keeps answering -- the clock ticks, a hold and a second maneuver are REJECTED as 'being planned' --
+    and an abort during PLANNING gives ABORTED, with no plan ever published for it; the graph keeps running (same
+    pids, no liveliness lost) and a later eigenaxis maneuver COMPLETES."""
+    w = c.watch()
+    pids0 = c.start_graph(graph=c.graph_with_planner_args("--optimal-perturbed-starts", "8", "--optimal-segments", "300"))
+    w.wait(f"liveliness of {SERVICES}", lambda ev: all(any(e.get("event") == "liveliness" and e["service"] == s
+                                                           and e["alive"] for e in ev) for s in SERVICES), 60)
+    w.wait_sim_time(5.0, 60)
+    invalid = [
+        ("OPM longer than one orbit", ["--to", "-XVV", "--algorithm", "opm", "--duration-min", "120"], "longer than one orbit"),
+        ("TCOPM target outside the 45-deg tilt envelope", ["--to", "ypr:0,60,0", "--algorithm", "tcopm",
+                                                            "--duration-min", "93"], "envelope"),
+        ("TCOPM shorter than its 20-min window", ["--to", "ypr:0,10,0", "--algorithm", "tcopm", "--duration-min", "15"],
+         "window"),
+    ]
+    for what, extra, needle in invalid:
+        cmd = c.new_id("bad")
+        rc, out = c.command(w, ["maneuver", *extra, "--start", "orbit-noon", "--wait"], cmd, timeout_s=30)
+        acks = acks_of(out, cmd)
+        reason = next((a["reason"] for a in acks if a["state"] == "REJECTED"), "")
+        check(rc == 1 and states(acks) == ["RECEIVED", "REJECTED"] and needle in reason,
+              f"{what}: exit {rc}, acks {states(acks)}, reason {reason!r} (expected REJECTED mentioning {needle!r})")
+        log(f"  {what}: REJECTED: {reason}")
+
+    slow = c.new_id("opm")
+    rc, _ = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start",
+                          "orbit-noon"], slow, timeout_s=60)
+    check(rc == 0, f"slow OPM exited {rc}, expected 0 (accepted)")
+    planning = w.wait_ack(slow, "PLANNING", 30)
+    log(f"PLANNING at t={planning['t_s']}: {planning['reason']}")
+    hold = c.new_id("hold")
+    rc, out = c.command(w, ["hold", "--wait"], hold, timeout_s=30)
+    reason = next((a["reason"] for a in acks_of(out, hold) if a["state"] == "REJECTED"), "")
+    check(rc == 1 and "being planned" in reason, f"hold during planning: exit {rc}, reason {reason!r}")
+    second = c.new_id("eig")
+    rc, out = c.command(w, ["maneuver", "--to", "ypr:0,10,0", "--algorithm", "eigenaxis", "--duration-min", "5",
+                            "--wait"], second, timeout_s=30)
+    reason = next((a["reason"] for a in acks_of(out, second) if a["state"] == "REJECTED"), "")
+    check(rc == 1 and "being planned" in reason, f"second maneuver during planning: exit {rc}, reason {reason!r}")
+    check(not w.acks(slow, "PLAN_READY") and not w.acks(slow, "REJECTED"),
+          "the slow solve finished before the abort: the test's planner settings no longer make it slow")
+    now = max(e["t_s"] for e in w.events("attitude"))
+    check(now > planning["t_s"], f"the sim clock did not move while planning (PLANNING t={planning['t_s']}, now {now})")
+    rc, out = c.command(w, ["abort"], c.new_id("abort"), timeout_s=30)
+    check(rc == 0, f"abort during planning exited {rc}")
+    aborted = w.wait_ack(slow, "ABORTED", 30)
+    log(f"ABORTED at t={aborted['t_s']}: {aborted['reason']}")
+    check("cancelled" in aborted["reason"], f"ABORTED reason does not say the solve was cancelled: {aborted['reason']}")
+    check(states(w.acks(slow)) == ["RECEIVED", "ACCEPTED", "PLANNING", "ABORTED"], f"lifecycle {states(w.acks(slow))}")
+
+    # the graph keeps running: a small eigenaxis maneuver completes, then nothing of the aborted OPM ever appears
+    after = c.new_id("eig")
+    rc, out = c.command(w, ["maneuver", "--to", "ypr:0,10,0", "--algorithm", "eigenaxis", "--duration-min", "5",
+                            "--wait"], after, timeout_s=120)
+    check(rc == 0, f"eigenaxis maneuver after the abort exited {rc}, expected 0")
+    check_lifecycle(acks_of(out, after), after)
+    check(not [p for p in w.events("plan") if p["plan_id"] == slow], "a plan was published for the aborted OPM")
+    check(states(w.acks(slow)) == ["RECEIVED", "ACCEPTED", "PLANNING", "ABORTED"], f"lifecycle {states(w.acks(slow))}")
+    pids1 = c.pids()
+    check(pids1 == pids0 and all(alive(p) for p in pids1.values()), f"services restarted or gone: {pids0} -> {pids1}")
+    lost = [e for e in w.events("liveliness") if not e["alive"]]
+    check(not lost, f"liveliness lost: {lost}")
+    c.stop_graph()
+
+
 CASES = {"eigenaxis": case_eigenaxis, "frozen_sun_alarm": case_frozen_sun_alarm, "malformed": case_malformed,
-         "thermal_restart": case_thermal_restart}
+         "thermal_restart": case_thermal_restart, "opm": case_opm, "optimal_reject_abort": case_optimal_reject_abort}
 
 
 def main():
@@ -732,10 +913,11 @@ def main():
     args = ap.parse_args()
 
     def on_signal(signum, _frame):
-        raise Watchdog(f"signal {signum}" if signum != signal.SIGALRM else f"watchdog: {WATCHDOG_S} s wall")
+        raise Watchdog(f"signal {signum}" if signum != signal.SIGALRM else "watchdog: "
+                       f"{WATCHDOG_OVERRIDE_S.get(args.case, WATCHDOG_S)} s wall")
     for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
         signal.signal(s, on_signal)
-    signal.alarm(WATCHDOG_S)
+    signal.alarm(WATCHDOG_OVERRIDE_S.get(args.case, WATCHDOG_S))
     c = Case(args.case, args.bin_dir, args.repo)
     t0 = time.monotonic()
     failed = True

@@ -22,6 +22,9 @@
     <data_writer profile_name="w.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
+           the 3-s default that would stall a lockstep tick for seconds -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
@@ -37,6 +40,9 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
+      <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
+           the 3-s default that would stall a lockstep tick for seconds -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
@@ -54,6 +60,9 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
+      <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
+           the 3-s default that would stall a lockstep tick for seconds -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.attitude_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
@@ -72,6 +81,9 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
+      <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
+           the 3-s default that would stall a lockstep tick for seconds -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.thermal_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>

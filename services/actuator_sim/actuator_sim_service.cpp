@@ -153,7 +153,6 @@ int ActuatorSimService::run() {
   auto wait = std::chrono::milliseconds(20);
   while (!bus::shutdown_requested()) {
     events_.run_for(wait);
-    auto logic = events_.hold();
     if (waiting_) advance();
     wait = std::chrono::milliseconds(waiting_ ? 5 : 20);
     const auto& st = core_->state();

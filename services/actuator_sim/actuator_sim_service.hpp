@@ -42,7 +42,7 @@ class ActuatorSimService {
   config::IssConfig config_;
   ActuatorSimServiceOptions options_;
   bus::ServiceLog log_{"gnc-actuator-sim"};
-  bus::EventQueue events_{bus::dispatch_from_env(bus::Dispatch::kInline)};  // the lockstep chain: see event_queue.hpp
+  bus::EventQueue events_;
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::AttitudeState, gnc::AttitudeStatePubSubType>> state_writer_;

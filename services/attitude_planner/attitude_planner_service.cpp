@@ -260,7 +260,6 @@ int AttitudePlannerService::run() {
   log_.info("domain " + std::to_string(bus_.domain_id()) + ", initial hold " + options_.initial_hold);
   while (!bus::shutdown_requested()) {
     events_.run_for(std::chrono::milliseconds(20));
-    auto logic = events_.hold();
     if (executive_) finish_optimal();
     std::string detail = "idle";
     if (executive_)

@@ -52,7 +52,7 @@ class AttitudePlannerService {
   config::IssConfig config_;
   AttitudePlannerOptions options_;
   bus::ServiceLog log_{"gnc-attitude-planner"};
-  bus::EventQueue events_{bus::dispatch_from_env(bus::Dispatch::kInline)};  // the lockstep chain: see event_queue.hpp
+  bus::EventQueue events_;
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>> command_writer_;

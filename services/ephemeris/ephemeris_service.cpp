@@ -123,7 +123,6 @@ int EphemerisService::run() {
   const auto start_deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.start_timeout_s));
   while (!bus::shutdown_requested() && state_writer_->matched() < options_.wait_for_readers) {
     events_.run_for(std::chrono::milliseconds(20));
-    auto logic = events_.hold();
     health_->update("STARTING", 0.0, counters_, "waiting for subscribers");
     if (clock::now() > start_deadline) {
       log_.warn("start timeout: ticking with " + std::to_string(state_writer_->matched()) + " readers");
@@ -134,15 +133,11 @@ int EphemerisService::run() {
   const auto settle = clock::now() + std::chrono::milliseconds(500);
   while (!bus::shutdown_requested() && clock::now() < settle) events_.run_for(std::chrono::milliseconds(20));
   log_.info("clock running");
-  {
-    auto logic = events_.hold();
-    clock_running_ = true;  // from now on an answer that completes a lockstep tick publishes the next one at once
-  }
+  clock_running_ = true;  // from now on the answer that completes a lockstep tick publishes the next one at once
 
   const auto lockstep_timeout = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.lockstep_timeout_s));
   next_paced_ = clock::now();
   while (!bus::shutdown_requested()) {
-    auto logic = events_.hold();
     if (!finished()) {
       if (options_.time_scale == 0.0) {
         if (lockstep_ready()) {
@@ -165,13 +160,9 @@ int EphemerisService::run() {
     health_->update("RUNNING", published_tick_ ? static_cast<double>(*published_tick_) / options_.rate_hz : 0.0, counters_,
                     options_.time_scale == 0.0 ? "lockstep" : "paced");
     const auto wait = options_.time_scale == 0.0 ? std::chrono::milliseconds(2) : std::chrono::milliseconds(1);
-    logic.unlock();
     events_.run_for(wait);
   }
-  {
-    auto logic = events_.hold();
-    clock_running_ = false;
-  }
+  clock_running_ = false;
   log_.info("shutting down");
   return 0;
 }

@@ -70,7 +70,7 @@ class EphemerisService {
   bus::ScenarioGeometry scenario_;
   ephem::EphemerisModel model_;
   bus::ServiceLog log_{"gnc-ephemeris"};
-  bus::EventQueue events_{bus::dispatch_from_env(bus::Dispatch::kInline)};  // the lockstep chain: see event_queue.hpp
+  bus::EventQueue events_;
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> state_writer_;

@@ -40,7 +40,7 @@ class GroundClient {
  private:
   bus::Bus& bus_;
   Handlers handlers_;
-  bus::EventQueue events_{bus::Dispatch::kQueued};  // the ground reads its results on the main thread
+  bus::EventQueue events_;  // the ground reads its results on the main thread
   std::map<std::string, std::string> writer_service_;  // publication handle → service name (health)
   std::unique_ptr<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>> command_writer_;
   std::unique_ptr<bus::Reader<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_reader_;

@@ -182,7 +182,6 @@ int ThermalMonitorService::run() {
             " deg, window " + std::to_string(thresholds_.window_min) + " min");
   while (!bus::shutdown_requested()) {
     events_.run_for(std::chrono::milliseconds(20));
-    auto logic = events_.hold();
     health_->update("RUNNING", t_now_, counters_, maneuver_id_.empty() ? "idle" : "monitoring " + maneuver_id_);
   }
   log_.info("shutting down");

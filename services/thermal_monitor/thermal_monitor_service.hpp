@@ -43,7 +43,7 @@ class ThermalMonitorService {
   bus::Bus& bus_;
   thermal::SsvThresholds thresholds_;
   bus::ServiceLog log_{"gnc-thermal-monitor"};
-  bus::EventQueue events_{bus::dispatch_from_env(bus::Dispatch::kInline)};  // the lockstep chain: see event_queue.hpp
+  bus::EventQueue events_;
   bus::HealthCounters counters_;
   std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>> status_writer_;

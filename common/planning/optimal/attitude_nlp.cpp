@@ -92,6 +92,9 @@ AttitudeNlp::AttitudeNlp(const Transcription& tr, std::vector<SunlitWindow> wind
     }
     row += static_cast<int>(window_coeffs_.size());
   }
+  control_row_ = row;
+  control_rows_ = rq.nonnegative_control_interpolant ? 6 * tr.segments() : 0;
+  row += control_rows_;
   m_ = row;
   // vec(q_f⁻¹ ⊗ q_N) = a q_v − q0 b − b × q_v for q_f = (a, b).
   const math::Quat& qf = tr.qf_B_I();
@@ -203,6 +206,10 @@ bool AttitudeNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Nu
     g_l[window_row_ + static_cast<int>(w)] = threshold_rad_;
     g_u[window_row_ + static_cast<int>(w)] = kInf;
   }
+  for (int r = 0; r < control_rows_; ++r) {
+    g_l[control_row_ + r] = 0.0;
+    g_u[control_row_ + r] = kInf;
+  }
   return true;
 }
 
@@ -273,6 +280,10 @@ bool AttitudeNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
     for (const auto& [col, c] : window_coeffs_[w]) v += c * x[col];
     g[window_row_ + static_cast<int>(w)] = v;
   }
+  for (int k = 0; k < control_rows_ / 6; ++k)
+    for (int c = 0; c < 6; ++c)
+      g[control_row_ + 6 * k + c] =
+          4.0 * x[tr_.var(2 * k + 1, kUp + c)] - x[tr_.var(2 * k, kUp + c)] - x[tr_.var(2 * k + 2, kUp + c)];
   return true;
 }
 
@@ -348,6 +359,13 @@ void AttitudeNlp::jacobian(const double* x, Put&& put) const {
     for (int c = 0; c < 4; ++c) put(final_row_ + r, tr_.var(P - 1, c), final_map_(r, c));
   for (std::size_t w = 0; w < window_coeffs_.size(); ++w)
     for (const auto& [col, c] : window_coeffs_[w]) put(window_row_ + static_cast<int>(w), col, c);
+  for (int k = 0; k < control_rows_ / 6; ++k)
+    for (int c = 0; c < 6; ++c) {
+      const int r = control_row_ + 6 * k + c;
+      put(r, tr_.var(2 * k, kUp + c), -1.0);
+      put(r, tr_.var(2 * k + 1, kUp + c), 4.0);
+      put(r, tr_.var(2 * k + 2, kUp + c), -1.0);
+    }
 }
 
 bool AttitudeNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,

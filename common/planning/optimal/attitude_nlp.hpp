@@ -3,7 +3,9 @@
 //   minimise   Σ_seg (T h / 6) Σ_i c_i (ū_k,i + 4 ū_m,i + ū_{k+1},i),  ū = u⁺ + u⁻   (L1 propellant, kg; linear)
 //   subject to the defects; at every point but the first: nadir_B,z ≥ cos(tilt_max), |ŵ − ŵ_LVLH|² ≤ ŵ_max²;
 //              TCOPM at every point: ρ̂² − |ŵ × s_B|² ≤ 0, and per sunlit window S(t_b) − S(t_a) ≥ threshold;
-//              q_0, ŵ_0, S_0 = 0 fixed (bounds); ŵ_N fixed; vec(q_f⁻¹ ⊗ q_N) = 0 (3 linear rows).
+//              q_0, ŵ_0, S_0 = 0 fixed (bounds); ŵ_N fixed; vec(q_f⁻¹ ⊗ q_N) = 0 (3 linear rows);
+//              per segment and each of the 6 u± (when PlanRequest::nonnegative_control_interpolant):
+//              4 u_mid − u_k − u_{k+1} ≥ 0 (the quadratic interpolant stays ≥ 0, so Simpson's rule on it is exact).
 // Jacobian: per point, first-order forward AD of point_function over (q, ŵ); the control and S parts are
 // constant. Hessian of the Lagrangian: per point one nested forward-AD pass on μ_jᵀ point_function with μ_j
 // the multipliers of every row the point enters, mapped through the defect coefficients; plus 2λ on ρ̂².
@@ -82,7 +84,7 @@ class AttitudeNlp : public Ipopt::TNLP {
   bool tilt_on_ = false;
   double cos_tilt_ = -1.0, rel_rate_max_sq_ = 0.0;
   std::vector<int> tilt_row_, rel_row_, sun_row_;
-  int final_row_ = 0, window_row_ = 0, m_ = 0;
+  int final_row_ = 0, window_row_ = 0, control_row_ = 0, control_rows_ = 0, m_ = 0;
   Eigen::Matrix<double, 3, 4> final_map_;
   std::vector<std::map<int, double>> window_coeffs_;
   std::vector<Ipopt::Index> jac_rows_, jac_cols_;

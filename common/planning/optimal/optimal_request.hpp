@@ -58,6 +58,13 @@ struct PlanRequest {
   AttitudeEnvelope envelope;
   ThermalConstraint thermal;
   SolverSettings solver;
+  // Keep the quadratic interpolant of each of u⁺, u⁻ non-negative over every segment (Bernstein form:
+  // 4 u_mid ≥ u_k + u_{k+1}, linear). Then Simpson's rule on u⁺ + u⁻ — the L1 cost — is the exact integral of
+  // the streamed control, which is the quadratic through the node and midpoint values. Without it the NLP puts
+  // impulses on nodes (u = 1, 0, 0), whose interpolant swings to the opposite sign inside the segment: the cost
+  // counts h/6 per side while the torque the plan streams (and the cubic state follows) has ∫|τ| 1.5× that — the
+  // default OPM yaw flip "cost" 1.16 kg but its own control history 1.55 kg, and flew for 1.87 kg.
+  bool nonnegative_control_interpolant = true;
   const std::atomic<bool>* cancel = nullptr;   // set to true to stop every running solve at its next iteration
 };
 

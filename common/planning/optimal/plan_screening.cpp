@@ -7,6 +7,7 @@
 #include "planning/optimal/initial_guess.hpp"
 #include "spacecraft/actuator_sim.hpp"
 #include "spacecraft/orbit_sampler.hpp"
+#include "spacecraft/thrusters.hpp"
 #include "thermal/ssv_batch.hpp"
 #include "trajectory/sun_samples.hpp"
 
@@ -21,11 +22,13 @@ thermal::SsvReport ssv_of(const trajectory::Trajectory& t, const thermal::SsvThr
 
 ClosedLoopFlight fly_closed_loop(const ReferenceSource& reference, double t0_s, double tf_s, const Quat& q_B_Lf,
                                  const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& ephemeris,
-                                 double control_rate_hz, double sample_dt_s) {
+                                 double control_rate_hz, double sample_dt_s,
+                                 const std::optional<spacecraft::AttitudeState>& initial) {
   const double dt = 1.0 / control_rate_hz;
   spacecraft::ActuatorSimCore sim(model);
   const ReferencePoint r0 = reference(t0_s);
-  sim.reset(t0_s, r0.q_B_I, r0.w_B);
+  const spacecraft::AttitudeState s0 = initial.value_or(spacecraft::AttitudeState{r0.q_B_I, r0.w_B});
+  sim.reset(t0_s, s0.q_B_I, s0.w_B);
   const spacecraft::OrbitSampler orbit_at = spacecraft::orbit_sampler(ephemeris);
   const auto ticks = static_cast<long long>(std::llround((tf_s - t0_s) / dt));
   const auto every = std::max<long long>(1, std::llround(sample_dt_s / dt));
@@ -34,16 +37,23 @@ ClosedLoopFlight fly_closed_loop(const ReferenceSource& reference, double t0_s, 
     const ephem::EphemerisSnapshot e = ephemeris.at(t);
     out.flown.push_back({t, q, w, tau, e.orbit.r_I, e.orbit.v_I, e.sun_I, e.sunlit});
   };
-  record(t0_s, r0.q_B_I, r0.w_B, Vec3::Zero());
+  record(t0_s, s0.q_B_I, s0.w_B, Vec3::Zero());
   spacecraft::ActuatorTick tick;
+  double sum_sq_error = 0.0;
   for (long long k = 0; k < ticks; ++k) {
     const double t = t0_s + static_cast<double>(k) * dt;
-    tick = sim.step(ephemeris.at(t), orbit_at, to_command(reference(t)), dt);
+    const ReferencePoint ref = reference(t);
+    tick = sim.step(ephemeris.at(t), orbit_at, to_command(ref), dt);
     out.tracked_throughout = out.tracked_throughout && tick.mode == spacecraft::ActuatorMode::kTracking;
-    out.max_tracking_error_deg = std::max(out.max_tracking_error_deg, math::rad_to_deg(tick.attitude_error_rad));
+    const double err_deg = math::rad_to_deg(tick.attitude_error_rad);
+    out.max_tracking_error_deg = std::max(out.max_tracking_error_deg, err_deg);
+    sum_sq_error += err_deg * err_deg;
+    out.feedforward_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(ref.tau_ctrl_B, model) * dt;
+    out.command_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(tick.tau_cmd_B, model) * dt;
     if ((k + 1) % every == 0 || k + 1 == ticks) record(tick.t_s, tick.q_B_I, tick.w_B, tick.tau_applied_B);
   }
   out.propellant_kg = tick.propellant_used_kg;
+  out.rms_tracking_error_deg = ticks > 0 ? std::sqrt(sum_sq_error / static_cast<double>(ticks)) : 0.0;
   out.final_attitude_error_deg = math::rad_to_deg(math::attitude_error_rad(tick.q_B_L, q_B_Lf));
   return out;
 }

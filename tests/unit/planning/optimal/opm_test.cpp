@@ -9,6 +9,7 @@
 
 #include "optimal_test_support.hpp"
 #include "planning/eigenaxis.hpp"
+#include "spacecraft/thrusters.hpp"
 
 using namespace gnc;
 using namespace gnc::planning;
@@ -45,12 +46,25 @@ TEST(Opm, YawFlipConvergesBeatsEigenaxisAndFliesClosedLoop) {
   const double eig = eigenaxis_kg(model, eph, plan.t0_s());
   EXPECT_LT(r.propellant_kg, eig);
 
+  // The torque the plan streams (quadratic through node and midpoint controls) costs what the NLP counted: with
+  // the interpolants of u⁺ and u⁻ kept ≥ 0, Simpson's rule on them is exact, so ∫ Σ|τ_i|/(L_i Isp g0) dt of the
+  // streamed control equals the L1 cost; only the 0.1 s rectangle sum below and u⁺·u⁻ ≠ 0 inside a segment
+  // (which can only lower |u| below u⁺ + u⁻) separate them. Before that constraint the NLP put impulses on nodes
+  // whose interpolant swings to the opposite sign: 1.16 kg counted, 1.55 kg streamed.
+  double streamed_kg = 0.0;
+  for (double t = plan.t0_s() + 0.05; t < plan.tf_s(); t += 0.1)
+    streamed_kg += spacecraft::ideal_propellant_rate_kg_per_s(plan.control_torque_B(t), model) * 0.1;
+  EXPECT_LE(streamed_kg, r.propellant_kg * 1.003);
+  EXPECT_GT(streamed_kg, r.propellant_kg * 0.97);
+
   // Closed loop through the actuator simulator's core (PWM, minimum on-time, controller).
   const optimal::ClosedLoopFlight fl = optimal::fly_closed_loop([&](double t) { return plan.at(t); }, plan.t0_s(),
                                                                 plan.tf_s(), rq.q_B_Lf, model, eph);
   EXPECT_TRUE(fl.tracked_throughout);
   EXPECT_LT(fl.final_attitude_error_deg, 0.5);
   EXPECT_LT(fl.propellant_kg, eig);
+  // The streamed feed-forward's ideal L1 over the ticks is the same integral (10 Hz rectangle sum).
+  EXPECT_NEAR(fl.feedforward_ideal_kg, streamed_kg, 0.01 * streamed_kg);
 
   const optimal::MeshCheck mesh = optimal::mesh_check(rq, r, model, eph);
   EXPECT_TRUE(mesh.doubled_converged) << mesh.status;

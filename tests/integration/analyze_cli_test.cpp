@@ -148,7 +148,7 @@ TEST(AnalyzeCli, BadInputGetsOneClearLineAndExitCode2) {
 }
 
 TEST(AnalyzeCli, HelpOnEverySubcommand) {
-  for (const char* sub : {"config", "ephemeris", "beta-year", "eclipse-curve", "ssv", "screen-hold"}) {
+  for (const char* sub : {"config", "ephemeris", "beta-year", "eclipse-curve", "ssv", "screen-hold", "plan", "beta-sweep", "montecarlo"}) {
     const CliRun r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -194,4 +194,54 @@ TEST(AnalyzeCli, BetaSweepContract) {
     EXPECT_TRUE(row.contains("rate_ssv"));
     EXPECT_TRUE(row.contains("min_sunlit_avg_rate_deg_per_min"));
   }
+}
+
+// `montecarlo` (DESIGN §12): N closed-loop flights of one plan under dispersed truth; statistics consistent with
+// the per-run values, the dispersions inside their bounds, progress on stderr, identical output for the same seed.
+TEST(AnalyzeCli, MonteCarloContractAndReproducibility) {
+  const std::string args = "montecarlo --algorithm opm --from +XVV --to -XVV --beta-deg 0 --nodes 40 --runs 3 --seed 7";
+  const CliRun r1 = run(args + " --json");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  EXPECT_NE(r1.err.find("montecarlo: 3/3 runs"), std::string::npos) << r1.err;
+  const nlohmann::json j = nlohmann::json::parse(r1.out);
+  EXPECT_EQ(j["runs"], 3);
+  EXPECT_EQ(j["seed"], 7);
+  ASSERT_EQ(j["per_run"].size(), 3u);
+  const auto& st = j["statistics"]["propellant_kg"];
+  EXPECT_EQ(st["count"], 3);
+  double lo = 1e9, hi = -1e9, sum = 0.0;
+  for (const auto& run_j : j["per_run"]) {
+    const double kg = run_j["propellant_kg"].get<double>();
+    lo = std::min(lo, kg), hi = std::max(hi, kg), sum += kg;
+    EXPECT_GT(kg, 0.0);
+    EXPECT_LE(run_j["attitude_error_deg"].get<double>(), 1.0 + 1e-9);
+    EXPECT_GE(run_j["density_scale"].get<double>(), 0.5);
+    EXPECT_LE(run_j["density_scale"].get<double>(), 2.0);
+    // A 1° / 0.01°/s initial error is corrected by the controller long before the end of a 93-min maneuver.
+    EXPECT_LT(run_j["final_attitude_error_deg"].get<double>(), 0.5);
+  }
+  EXPECT_DOUBLE_EQ(st["min"].get<double>(), lo);
+  EXPECT_DOUBLE_EQ(st["max"].get<double>(), hi);
+  EXPECT_NEAR(st["mean"].get<double>(), sum / 3.0, 1e-12);
+  EXPECT_LE(st["p05"].get<double>(), st["p50"].get<double>());
+  EXPECT_LE(st["p50"].get<double>(), st["p95"].get<double>());
+  for (const char* key : {"min_sunlit_avg_rate_deg_per_min", "max_cone_dwell_min", "final_attitude_error_deg"})
+    EXPECT_TRUE(j["statistics"].contains(key)) << key;
+  EXPECT_TRUE(j.contains("rate_ssv_runs"));
+  EXPECT_TRUE(j.contains("dwell_ssv_runs"));
+  EXPECT_TRUE(j.contains("model"));
+  // Same seed → the same per-run results (the plan is deterministic, the dispersions depend on seed and index only).
+  const nlohmann::json again = run_json(args);
+  EXPECT_EQ(again["per_run"], j["per_run"]);
+  const nlohmann::json other = run_json("montecarlo --algorithm opm --from +XVV --to -XVV --beta-deg 0 --nodes 40 --runs 1 --seed 8");
+  EXPECT_NE(other["per_run"][0]["density_scale"], j["per_run"][0]["density_scale"]);
+}
+
+TEST(AnalyzeCli, MonteCarloRejectsBadInputInOneLine) {
+  expect_rejected("montecarlo --algorithm opm --runs 0", "--runs");
+  expect_rejected("montecarlo --algorithm opm --runs many", "--runs");
+  expect_rejected("montecarlo --algorithm opm --seed -3", "--seed");
+  expect_rejected("montecarlo --algorithm opm --density-min 2 --density-max 1", "--density-max");
+  expect_rejected("montecarlo --algorithm opm --attitude-deg nan", "--attitude-deg");
+  expect_rejected("montecarlo --algorithm warp --runs 2", "--algorithm");
 }

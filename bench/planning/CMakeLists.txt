@@ -4,3 +4,7 @@ target_link_libraries(bench_optimal_planner PRIVATE gnc_planning_optimal)
 add_executable(planning_closed_loop_gap closed_loop_gap.cpp)
 target_link_libraries(planning_closed_loop_gap PRIVATE gnc_planning_optimal)
 gnc_warnings(planning_closed_loop_gap)
+# Diagnostic: TCOPM time and result vs the continuation schedule.
+add_executable(planning_tcopm_steps tcopm_steps.cpp)
+target_link_libraries(planning_tcopm_steps PRIVATE gnc_planning_optimal)
+gnc_warnings(planning_tcopm_steps)

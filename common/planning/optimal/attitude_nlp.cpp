@@ -133,6 +133,39 @@ std::map<int, double> AttitudeNlp::sun_integral_coefficients(double t_s) const {
   return c;
 }
 
+PrimalDual AttitudeNlp::lift_point(const AttitudeNlp& from, const PrimalDual& pd, std::vector<double> x) const {
+  const Transcription& f = from.tr_;
+  PrimalDual out;
+  out.x = std::move(x);
+  out.z_L.assign(static_cast<std::size_t>(tr_.n_vars()), 0.0);
+  out.z_U.assign(static_cast<std::size_t>(tr_.n_vars()), 0.0);
+  out.lambda.assign(static_cast<std::size_t>(m_), 0.0);
+  if (!pd.has_duals() || f.points() != tr_.points()) return out;
+  const int nv = std::min(f.vars_per_point(), tr_.vars_per_point());
+  for (int j = 0; j < tr_.points(); ++j)
+    for (int c = 0; c < nv; ++c) {
+      out.z_L[static_cast<std::size_t>(tr_.var(j, c))] = pd.z_L[static_cast<std::size_t>(f.var(j, c))];
+      out.z_U[static_cast<std::size_t>(tr_.var(j, c))] = pd.z_U[static_cast<std::size_t>(f.var(j, c))];
+    }
+  const auto copy = [&](int to_row, int from_row) {
+    if (to_row >= 0 && from_row >= 0)
+      out.lambda[static_cast<std::size_t>(to_row)] = pd.lambda[static_cast<std::size_t>(from_row)];
+  };
+  const int ns = std::min(f.states(), tr_.states());
+  for (int k = 0; k < tr_.segments(); ++k)
+    for (int type = 0; type < 2; ++type)
+      for (int i = 0; i < ns; ++i) copy(seg_row(k, type, i), from.seg_row(k, type, i));
+  for (std::size_t j = 0; j < tilt_row_.size(); ++j) {
+    copy(tilt_row_[j], from.tilt_row_[j]);
+    copy(rel_row_[j], from.rel_row_[j]);
+    copy(sun_row_[j], from.sun_row_[j]);
+  }
+  for (int r = 0; r < 3; ++r) copy(final_row_ + r, from.final_row_ + r);
+  if (control_rows_ == from.control_rows_)
+    for (int r = 0; r < control_rows_; ++r) copy(control_row_ + r, from.control_row_ + r);
+  return out;
+}
+
 double AttitudeNlp::objective_kg(const double* x) const {
   const int P = tr_.points();
   const double base = tr_.duration_s() / (6.0 * tr_.segments());

@@ -69,6 +69,10 @@ class AttitudeNlp : public Ipopt::TNLP {
 
   // Objective (kg) of a primal point; the L1 propellant of the transcription's controls.
   double objective_kg(const double* x) const;
+  // A primal–dual point of `from` (an NLP on the same grid, e.g. the OPM a TCOPM continues from) carried onto this
+  // NLP: rows and variables both have keep their multipliers, the rest get 0; the primal point is `x`.
+  PrimalDual lift_point(const AttitudeNlp& from, const PrimalDual& point, std::vector<double> x) const;
+
   // S(t) − S(t0) of the transcription's interpolant, as linear coefficients on the variables.
   std::map<int, double> sun_integral_coefficients(double t_s) const;
 

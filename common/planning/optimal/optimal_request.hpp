@@ -27,6 +27,7 @@ struct ThermalConstraint {
   double min_angle_deg = 33.4;       // = 1.67 deg/min × 20 min
   double margin_deg = 1.0;           // covers the transcription/interpolation error of the sun-rate integral
   int continuation_steps = 4;        // threshold continuation from the OPM's worst window to the target
+  bool warm_start_from_opm_duals = true;  // first continuation step from the OPM's primal + dual point
 };
 
 // When the maneuver starts: the first orbit noon at or after `t_s` (DESIGN §8 default), or exactly `t_s`.

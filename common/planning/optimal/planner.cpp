@@ -142,10 +142,18 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   parallel_for(chains.size(), request.solver.threads, [&](std::size_t c) {
     const auto t_chain = Clock::now();
     Chain& ch = chains[c];
+    const PrimalDual& opm_point = opm.solves[chain_from[c]].outcome.solution;
     PrimalDual p;
-    p.x = lift_to_tcopm(*opm.tr, opm.solves[chain_from[c]].outcome.solution.x, *tc);
+    p.x = lift_to_tcopm(*opm.tr, opm_point.x, *tc);
     const AttitudeNlp probe(*tc, windows, target, p, nullptr);
     ch.opm_min_angle = windows.empty() ? target : min_window_angle_rad(probe, windows, p.x.data());
+    // The first step starts from the OPM's primal AND dual point (the OPM rows keep their multipliers, the sun
+    // rows and windows start at 0), so Ipopt resumes near the OPM's central path instead of re-centring from
+    // μ = 0.1 (issue 5: 101 of the 139 iterations of the β = 75° chain were that first step).
+    if (request.thermal.warm_start_from_opm_duals) {
+      const AttitudeNlp opm_probe(*opm.tr, {}, 0.0, opm_point, nullptr);
+      p = probe.lift_point(opm_probe, opm_point, p.x);
+    }
     const int K = request.thermal.continuation_steps;
     std::vector<double> thresholds;
     if (ch.opm_min_angle >= target) {
@@ -153,7 +161,7 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
     } else {
       for (int i = 1; i <= K; ++i) thresholds.push_back(ch.opm_min_angle + (target - ch.opm_min_angle) * i / K);
     }
-    StartMode mode = StartMode::kPrimal;
+    StartMode mode = request.thermal.warm_start_from_opm_duals ? StartMode::kPrimalDual : StartMode::kPrimal;
     for (double th : thresholds) {
       ch.last = solve_nlp(*tc, windows, th, p, mode, request.solver, request.cancel);
       ch.iterations += ch.last.outcome.iterations;

@@ -92,6 +92,9 @@ AttitudeNlp::AttitudeNlp(const Transcription& tr, std::vector<SunlitWindow> wind
     }
     row += static_cast<int>(window_coeffs_.size());
   }
+  control_row_ = row;
+  control_rows_ = rq.nonnegative_control_interpolant ? 6 * tr.segments() : 0;
+  row += control_rows_;
   m_ = row;
   // vec(q_f⁻¹ ⊗ q_N) = a q_v − q0 b − b × q_v for q_f = (a, b).
   const math::Quat& qf = tr.qf_B_I();
@@ -128,6 +131,39 @@ std::map<int, double> AttitudeNlp::sun_integral_coefficients(double t_s) const {
   c[tr_.var(2 * k, kS)] += 1.0;
   for (int a = 0; a < 3; ++a) c[tr_.var(2 * k + a, kRho)] += L(a);
   return c;
+}
+
+PrimalDual AttitudeNlp::lift_point(const AttitudeNlp& from, const PrimalDual& pd, std::vector<double> x) const {
+  const Transcription& f = from.tr_;
+  PrimalDual out;
+  out.x = std::move(x);
+  out.z_L.assign(static_cast<std::size_t>(tr_.n_vars()), 0.0);
+  out.z_U.assign(static_cast<std::size_t>(tr_.n_vars()), 0.0);
+  out.lambda.assign(static_cast<std::size_t>(m_), 0.0);
+  if (!pd.has_duals() || f.points() != tr_.points()) return out;
+  const int nv = std::min(f.vars_per_point(), tr_.vars_per_point());
+  for (int j = 0; j < tr_.points(); ++j)
+    for (int c = 0; c < nv; ++c) {
+      out.z_L[static_cast<std::size_t>(tr_.var(j, c))] = pd.z_L[static_cast<std::size_t>(f.var(j, c))];
+      out.z_U[static_cast<std::size_t>(tr_.var(j, c))] = pd.z_U[static_cast<std::size_t>(f.var(j, c))];
+    }
+  const auto copy = [&](int to_row, int from_row) {
+    if (to_row >= 0 && from_row >= 0)
+      out.lambda[static_cast<std::size_t>(to_row)] = pd.lambda[static_cast<std::size_t>(from_row)];
+  };
+  const int ns = std::min(f.states(), tr_.states());
+  for (int k = 0; k < tr_.segments(); ++k)
+    for (int type = 0; type < 2; ++type)
+      for (int i = 0; i < ns; ++i) copy(seg_row(k, type, i), from.seg_row(k, type, i));
+  for (std::size_t j = 0; j < tilt_row_.size(); ++j) {
+    copy(tilt_row_[j], from.tilt_row_[j]);
+    copy(rel_row_[j], from.rel_row_[j]);
+    copy(sun_row_[j], from.sun_row_[j]);
+  }
+  for (int r = 0; r < 3; ++r) copy(final_row_ + r, from.final_row_ + r);
+  if (control_rows_ == from.control_rows_)
+    for (int r = 0; r < control_rows_; ++r) copy(control_row_ + r, from.control_row_ + r);
+  return out;
 }
 
 double AttitudeNlp::objective_kg(const double* x) const {
@@ -203,6 +239,10 @@ bool AttitudeNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Nu
     g_l[window_row_ + static_cast<int>(w)] = threshold_rad_;
     g_u[window_row_ + static_cast<int>(w)] = kInf;
   }
+  for (int r = 0; r < control_rows_; ++r) {
+    g_l[control_row_ + r] = 0.0;
+    g_u[control_row_ + r] = kInf;
+  }
   return true;
 }
 
@@ -273,6 +313,10 @@ bool AttitudeNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
     for (const auto& [col, c] : window_coeffs_[w]) v += c * x[col];
     g[window_row_ + static_cast<int>(w)] = v;
   }
+  for (int k = 0; k < control_rows_ / 6; ++k)
+    for (int c = 0; c < 6; ++c)
+      g[control_row_ + 6 * k + c] =
+          4.0 * x[tr_.var(2 * k + 1, kUp + c)] - x[tr_.var(2 * k, kUp + c)] - x[tr_.var(2 * k + 2, kUp + c)];
   return true;
 }
 
@@ -348,6 +392,13 @@ void AttitudeNlp::jacobian(const double* x, Put&& put) const {
     for (int c = 0; c < 4; ++c) put(final_row_ + r, tr_.var(P - 1, c), final_map_(r, c));
   for (std::size_t w = 0; w < window_coeffs_.size(); ++w)
     for (const auto& [col, c] : window_coeffs_[w]) put(window_row_ + static_cast<int>(w), col, c);
+  for (int k = 0; k < control_rows_ / 6; ++k)
+    for (int c = 0; c < 6; ++c) {
+      const int r = control_row_ + 6 * k + c;
+      put(r, tr_.var(2 * k, kUp + c), -1.0);
+      put(r, tr_.var(2 * k + 1, kUp + c), 4.0);
+      put(r, tr_.var(2 * k + 2, kUp + c), -1.0);
+    }
 }
 
 bool AttitudeNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -11,6 +12,10 @@ namespace gnc::bus {
 std::string default_profiles_path() {
   if (const char* env = std::getenv("GNC_DDS_PROFILES"); env && *env) return env;
   return GNC_DEFAULT_DDS_PROFILES;
+}
+
+void report_write_failure(const std::string& topic, std::uint64_t failures_so_far) {
+  std::cerr << "gnc-bus: WARNING write to " << topic << " failed (" << failures_so_far << " failed so far)" << std::endl;
 }
 
 Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id) {

@@ -79,6 +79,8 @@ class Bus {
   std::map<std::string, fdds::Topic*> topics_;
 };
 
+void report_write_failure(const std::string& topic, std::uint64_t failures_so_far);
+
 // Typed writer with its topic's writer profile; counts matches and samples.
 template <typename T, typename PubSubType>
 class Writer : private fdds::DataWriterListener {
@@ -92,10 +94,13 @@ class Writer : private fdds::DataWriterListener {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
+  // A failed write (no free history slot within the reliability blocking time, or a dead participant) is
+  // counted, and reported on stderr -- the first one and then every 100th -- so a sample is never lost silently.
   bool write(const T& sample) {
     T copy = sample;
     const bool ok = writer_->write(&copy);
     ok ? ++written_ : ++failed_;
+    if (!ok && failed_ % 100 == 1) report_write_failure(name_, failed_);
     return ok;
   }
   int matched() const { return matched_.load(); }

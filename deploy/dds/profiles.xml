@@ -3,7 +3,12 @@
      both sides set reliability, durability and history explicitly (Fast DDS defaults differ between them).
      Keyed topics (ground/ack by command id, thermal/alarm by alarm id, rendezvous by request id, system/health by
      service) also set resourceLimitsQos: Fast DDS's default max_instances is 10 per writer and per reader, so the
-     11th command of a session would have its acks refused (0 = unbounded; each instance keeps only its depth). -->
+     11th command of a session would have its acks refused (0 = unbounded; each instance keeps only its depth).
+     Every profile turns data-sharing delivery OFF (Fast DDS turns it on by itself for bounded unkeyed types between
+     processes of one host): in Fast DDS 2.9 a data-sharing writer can only reuse a pool slot once every matched
+     reader has released it, and after short-lived gnc-ground processes came and went, the actuator's
+     attitude/state writer intermittently found no free slot, so every write failed after the 100-ms blocking time
+     and the lockstep clock stalled one 3-s timeout per tick. Delivery goes through the shared-memory transport. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <participant profile_name="gnc_participant">
@@ -21,20 +26,20 @@
     <!-- ephemeris/state: every tick, reliable, volatile -->
     <data_writer profile_name="w.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
     <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness -->
     <data_writer profile_name="w.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
@@ -46,7 +51,7 @@
     </data_writer>
     <data_reader profile_name="r.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
@@ -54,7 +59,7 @@
     </data_reader>
     <data_writer profile_name="w.attitude_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
@@ -66,7 +71,7 @@
     </data_writer>
     <data_reader profile_name="r.attitude_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
@@ -76,7 +81,7 @@
     <!-- thermal/status: every tick, reliable (the lockstep clock waits for it), volatile -->
     <data_writer profile_name="w.thermal_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
@@ -87,7 +92,7 @@
     </data_writer>
     <data_reader profile_name="r.thermal_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
@@ -96,47 +101,47 @@
     <!-- thermal/alarm: on change, transient-local, keyed by alarm id, last states per alarm -->
     <data_writer profile_name="w.thermal_alarm">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.thermal_alarm">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
     <!-- ground/command: on demand, reliable, volatile (a command is not replayed to a restarted service) -->
     <data_writer profile_name="w.ground_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.ground_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
     <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states -->
     <data_writer profile_name="w.ground_ack">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.ground_ack">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
     <!-- plan/maneuver: per plan, transient-local, last 1 -->
     <data_writer profile_name="w.plan_maneuver">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.plan_maneuver">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
     <!-- system/health: 1 Hz wall, keyed by service, liveliness lease 1 s so a dead service shows within ~1 s -->
     <data_writer profile_name="w.system_health">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
@@ -144,7 +149,7 @@
     </data_writer>
     <data_reader profile_name="r.system_health">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
@@ -152,21 +157,21 @@
     <!-- rendezvous/request: on demand, reliable, volatile (a request is not replayed to a restarted planner) -->
     <data_writer profile_name="w.rendezvous_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.rendezvous_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
     <!-- rendezvous/strategy: keyed by request id, transient-local, last 1 per request -->
     <data_writer profile_name="w.rendezvous_strategy">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.rendezvous_strategy">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
   </profiles>
 </dds>

@@ -37,6 +37,7 @@ EVERY_S = 10.0            # sim seconds between the watch's attitude/status line
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
 ATTEMPTS = 3
 SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner")
+SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
 LIFECYCLE = ("RECEIVED", "ACCEPTED", "PLANNING", "PLAN_READY", "EXECUTING", "COMPLETED")
 PR_SET_PDEATHSIG = 1
 
@@ -226,11 +227,19 @@ class Case:
                 raise AssertionError(f"timed out after {timeout} s (wall) waiting for {what}")
             time.sleep(0.1)
 
-    def stop_graph(self):
-        """SIGTERM the launcher as an operator's Ctrl-C would; it must stop every service cleanly (exit 0)."""
+    def stop_graph(self, lockstep_gaps_allowed=False):
+        """SIGTERM the launcher as an operator's Ctrl-C would; it must stop every service cleanly (exit 0).
+        Unless a case kills a service on purpose, the lockstep clock must never have timed out on a tick and no
+        service may have failed a write: either means samples did not flow (the data-sharing stall of issue 3)."""
         for w in self.watches:
             w.stop()
         self.pids()
+        failed_writes = [f"{n}: {l.strip()}" for n in SERVICE_LOGS for l in self.service_log(n).splitlines()
+                         if "write to" in l and "failed" in l]
+        check(not failed_writes, f"DDS writes failed: {failed_writes[:5]}")
+        if not lockstep_gaps_allowed:
+            gaps = [l.strip() for l in self.service_log("ephemeris").splitlines() if "unanswered" in l]
+            check(not gaps, f"the lockstep clock timed out on {len(gaps)} tick(s): {gaps[:3]}")
         self.launcher.send_signal(signal.SIGTERM)
         try:
             rc = self.launcher.wait(30)
@@ -731,7 +740,7 @@ def case_thermal_restart(c):
           {k: v for k, v in pids0.items() if k != "thermal-monitor"}, f"other services restarted: {pids0} -> {pids1}")
     log(f"maneuver COMPLETED at t={done['t_s']} s despite the monitor's restart; watch lines after the kill: "
         f"{len(w.lines()) - n_before}")
-    c.stop_graph()
+    c.stop_graph(lockstep_gaps_allowed=True)  # the clock waits for the killed monitor until it times out
 
 
 def ack_index(events, cmd_id, state):

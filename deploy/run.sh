@@ -6,4 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/build.sh
-exec ./deploy/gnc-launch --domain "${GNC_DOMAIN:-7}" --bin-dir build/bin --run-after deploy/scenarios/default.sh
+# The services run at real-time priority (SCHED_FIFO 10) as onboard GN&C tasks do, where the system permits it
+# (GNC_RT_PRIORITY=0: normal priority): on a shared 2-core machine it doubles the lockstep rate (README, Benchmarks).
+exec ./deploy/gnc-launch --domain "${GNC_DOMAIN:-7}" --bin-dir build/bin --rt-priority "${GNC_RT_PRIORITY:-10}" \
+    --run-after deploy/scenarios/default.sh

@@ -48,6 +48,9 @@ def main():
 
     signal.signal(signal.SIGTERM, on_term)
     say(opts.name, f"up pid={os.getpid()} domain={opts.domain} config={opts.config} extra={' '.join(extra)}")
+    policy_id = os.sched_getscheduler(0) & ~getattr(os, "SCHED_RESET_ON_FORK", 0)
+    policy = {os.SCHED_OTHER: "OTHER", os.SCHED_FIFO: "FIFO", os.SCHED_RR: "RR"}.get(policy_id, "?")
+    say(opts.name, f"policy={policy} priority={os.sched_getparam(0).sched_priority}")
     if opts.grandchild:
         subprocess.Popen([sys.executable, os.path.realpath(__file__), "--role", "grandchild", "--name", opts.name,
                           "--domain", opts.domain, "--config", opts.config])

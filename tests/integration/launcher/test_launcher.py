@@ -441,6 +441,38 @@ def case_run_after():
         box.assert_nothing_left()
 
 
+def rt_permitted(priority):
+    """Whether this process may use SCHED_FIFO (root without CAP_SYS_NICE in a container may not)."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+        os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+        return True
+    except OSError:
+        return False
+
+
+def case_rt_priority():
+    """--rt-priority P: every service runs at SCHED_FIFO P (children reset to normal), the scenario at normal
+    priority; where real-time scheduling is not permitted, a warning and every service still starts."""
+    with Box("rt-priority") as box:
+        script = 'cat "$GNC_PID_FILE"; chrt -p $$'
+        run = box.launch("--rt-priority", "7", "--run-after", script)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}:\n{run.output()}")
+        out = run.output()
+        scenario = service_lines(out, "scenario")
+        listed = dict(line.split() for line in scenario if len(line.split()) == 2 and line.split()[1].isdigit())
+        check(set(listed) == {"alpha", "beta"}, f"the scenario did not list the services: {scenario}")
+        check(any("SCHED_OTHER" in line for line in scenario), f"the scenario is not at normal priority: {scenario}")
+        if rt_permitted(7):
+            check("services run at SCHED_FIFO priority 7" in out, f"no SCHED_FIFO line:\n{out}")
+            # the launcher wrote each service's scheduling policy before the scenario ran: read it from /proc
+            for name, pid in listed.items():
+                check(f"{name} policy=FIFO priority=7" in out, f"{name} (pid {pid}) was not at SCHED_FIFO 7:\n{out}")
+        else:
+            check("not permitted" in out and "services run at normal priority" in out, f"no warning:\n{out}")
+        box.assert_nothing_left(pids=[int(p) for p in listed.values()])
+
+
 def case_bad_graph():
     """Malformed graphs and arguments: exit code 2, exactly one 'gnc-launch: error:' line, nothing started."""
     ok = {"name": "a", "executable": "fake_service.py"}

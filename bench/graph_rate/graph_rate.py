@@ -188,6 +188,16 @@ def make_graph(src, remove, workdir):
     return path, [(s["name"], s["executable"]) for s in kept]
 
 
+def terminate(proc, timeout=10):
+    """SIGTERM a child (gnc-ground, the watch), SIGKILL if it has not exited within timeout s; reaped either way."""
+    proc.terminate()
+    try:
+        proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
 def stop_launcher(proc, timeout):
     if proc.poll() is None:
         proc.send_signal(signal.SIGTERM)
@@ -269,12 +279,7 @@ def run_once(opts, variant, domain):
             if glines.wait_ack(("RECEIVED",) + terminal, opts.ack_timeout_s, "gnc-attitude-planner"):
                 break
             log(f"attempt {attempt}: no ack from the planner within {opts.ack_timeout_s:g} s; resending", opts.quiet)
-            ground.terminate()
-            try:
-                ground.wait(10)
-            except subprocess.TimeoutExpired:
-                ground.kill()
-                ground.wait()
+            terminate(ground)
             glines.join(5)
         result["ground_cmd"] = " ".join(gcmd)
         result["send_attempts"] = attempt
@@ -327,12 +332,7 @@ def run_once(opts, variant, domain):
     finally:
         for proc in (watcher, ground):
             if proc and proc.poll() is None:
-                proc.terminate()
-                try:
-                    proc.wait(10)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait()
+                terminate(proc)
         pids = read_pids(pid_file) if os.path.exists(pid_file) else {}
         result["launcher_exit"] = stop_launcher(launcher, opts.stop_timeout_s)
         lines.join(5)

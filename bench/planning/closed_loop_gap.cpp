@@ -22,43 +22,19 @@ using namespace gnc::planning::optimal;
 
 namespace {
 
-struct Flight {
-  double kg = 0, ff_ideal_kg = 0, cmd_ideal_kg = 0, fb_ideal_kg = 0, rms_err_deg = 0, max_err_deg = 0, final_deg = 0;
-};
-
-Flight fly(const std::function<ReferencePoint(double)>& ref, double t0, double tf, const math::Quat& qf,
-           const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& eph, double hz, double wn) {
+// One closed-loop flight through the screening's own fly_closed_loop (same simulator core, same bookkeeping),
+// with the controller bandwidth `wn` and the control rate `hz` varied.
+ClosedLoopFlight fly(const ReferenceSource& ref, double t0, double tf, const math::Quat& qf,
+                     const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& eph, double hz, double wn) {
   spacecraft::ActuatorSimOptions so;
   so.controller.bandwidth_rad_per_s = wn;
-  spacecraft::ActuatorSimCore sim(model, so);
-  const double dt = 1.0 / hz;
-  const ReferencePoint r0 = ref(t0);
-  sim.reset(t0, r0.q_B_I, r0.w_B);
-  const auto orbit_at = spacecraft::orbit_sampler(eph);
-  const auto ticks = static_cast<long long>(std::llround((tf - t0) / dt));
-  Flight f;
-  spacecraft::ActuatorTick tick;
-  double se2 = 0;
-  for (long long k = 0; k < ticks; ++k) {
-    const double t = t0 + static_cast<double>(k) * dt;
-    const ReferencePoint r = ref(t);
-    tick = sim.step(eph.at(t), orbit_at, to_command(r), dt);
-    f.ff_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(r.tau_ctrl_B, model) * dt;
-    f.cmd_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(tick.tau_cmd_B, model) * dt;
-    f.fb_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(tick.tau_cmd_B - r.tau_ctrl_B, model) * dt;
-    const double e = math::rad_to_deg(tick.attitude_error_rad);
-    se2 += e * e;
-    f.max_err_deg = std::max(f.max_err_deg, e);
-  }
-  f.kg = tick.propellant_used_kg;
-  f.rms_err_deg = std::sqrt(se2 / static_cast<double>(ticks));
-  f.final_deg = math::rad_to_deg(math::attitude_error_rad(tick.q_B_L, qf));
-  return f;
+  return fly_closed_loop(ref, t0, tf, qf, model, eph, hz, /*sample_dt_s=*/tf - t0, std::nullopt, so);
 }
 
-void print(const char* name, const Flight& f) {
+void print(const char* name, const ClosedLoopFlight& f) {
   std::printf("%-44s flown %.4f kg | ideal L1: ff %.4f cmd %.4f fb %.4f | att err rms %.4f max %.4f final %.4f deg\n",
-              name, f.kg, f.ff_ideal_kg, f.cmd_ideal_kg, f.fb_ideal_kg, f.rms_err_deg, f.max_err_deg, f.final_deg);
+              name, f.propellant_kg, f.feedforward_ideal_kg, f.command_ideal_kg, f.feedback_ideal_kg,
+              f.rms_tracking_error_deg, f.max_tracking_error_deg, f.final_attitude_error_deg);
 }
 
 }  // namespace

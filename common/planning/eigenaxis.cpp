@@ -8,6 +8,7 @@
 #include "spacecraft/orbit_sampler.hpp"
 #include "spacecraft/rigid_body.hpp"
 #include "spacecraft/thrusters.hpp"
+#include "trajectory/ephemeris_sampling.hpp"
 
 namespace gnc::planning {
 
@@ -95,25 +96,10 @@ double EigenaxisManeuver::predicted_propellant_kg(double max_step_s) const {
 
 trajectory::Trajectory EigenaxisManeuver::sample(double dt_s) const {
   if (!std::isfinite(dt_s) || !(dt_s > 0.0)) throw std::invalid_argument("eigenaxis: sample step must be positive");
-  const auto steps = static_cast<long long>(std::ceil(request_.duration_s / dt_s - 1e-9));
-  trajectory::Trajectory out;
-  out.reserve(static_cast<std::size_t>(steps + 1));
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = std::min(tf_s(), request_.t0_s + static_cast<double>(k) * dt_s);
+  return trajectory::sample_over_ephemeris(ephemeris_, request_.t0_s, tf_s(), dt_s, [this](double t, const auto&) {
     const ReferencePoint r = at(t);
-    const ephem::EphemerisSnapshot e = ephemeris_.at(t);
-    trajectory::TrajectorySample s;
-    s.t_s = t;
-    s.q_B_I = r.q_B_I;
-    s.w_B = r.w_B;
-    s.tau_B = r.tau_ctrl_B;
-    s.r_I = e.orbit.r_I;
-    s.v_I = e.orbit.v_I;
-    s.sun_I = e.sun_I;
-    s.sunlit = e.sunlit;
-    out.push_back(s);
-  }
-  return out;
+    return trajectory::AttitudeColumns{r.q_B_I, r.w_B, r.tau_ctrl_B};
+  });
 }
 
 }  // namespace gnc::planning

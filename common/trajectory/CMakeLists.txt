@@ -1,5 +1,5 @@
 # Trajectory samples (the DESIGN §12 CSV row) and kinematic attitude profiles over an ephemeris.
-add_library(gnc_trajectory STATIC kinematic.cpp sun_samples.cpp)
+add_library(gnc_trajectory STATIC ephemeris_sampling.cpp kinematic.cpp sun_samples.cpp)
 target_link_libraries(gnc_trajectory PUBLIC gnc_ephemeris gnc_thermal)
 gnc_warnings(gnc_trajectory)
 

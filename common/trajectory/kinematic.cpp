@@ -25,24 +25,12 @@ Trajectory sample_profile(const ephem::EphemerisModel& ephemeris, const Attitude
                           double duration_s, double dt_s) {
   if (!(duration_s > 0.0) || !(dt_s > 0.0) || !std::isfinite(duration_s) || !std::isfinite(t0_s))
     throw std::invalid_argument("trajectory duration and step must be positive and finite");
-  const auto steps = static_cast<long long>(std::llround(duration_s / dt_s));
-  Trajectory out;
-  out.reserve(static_cast<std::size_t>(steps + 1));
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = t0_s + std::min(duration_s, static_cast<double>(k) * dt_s);
-    const ephem::EphemerisSnapshot e = ephemeris.at(t);
-    const RelativeAttitude rel = profile(t);
-    TrajectorySample s;
-    s.t_s = t;
-    s.q_B_I = math::canonical(rel.q_B_L * e.q_L_I);
-    s.w_B = rel.w_BL_B + s.q_B_I * e.w_LI_I;
-    s.r_I = e.orbit.r_I;
-    s.v_I = e.orbit.v_I;
-    s.sun_I = e.sun_I;
-    s.sunlit = e.sunlit;
-    out.push_back(s);
-  }
-  return out;
+  return sample_over_ephemeris(ephemeris, t0_s, t0_s + duration_s, dt_s,
+                               [&profile](double t, const ephem::EphemerisSnapshot& e) {
+                                 const RelativeAttitude rel = profile(t);
+                                 const math::Quat q_B_I = math::canonical(rel.q_B_L * e.q_L_I);
+                                 return AttitudeColumns{q_B_I, rel.w_BL_B + q_B_I * e.w_LI_I, math::Vec3::Zero()};
+                               });
 }
 
 }  // namespace gnc::trajectory

@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "ephemeris/ephemeris_model.hpp"
-#include "trajectory/sample.hpp"
+#include "trajectory/ephemeris_sampling.hpp"
 
 namespace gnc::trajectory {
 

@@ -15,6 +15,40 @@ namespace gnc::planning::optimal {
 using math::Quat;
 using math::Vec3;
 
+namespace {
+
+// Point j's OPM variables: q_B_I, w_B scaled by the reference rate, and the normalised torque u split into
+// u⁺ = max(u, 0), u⁻ = max(−u, 0), each clipped to [0, 1].
+void set_point(const Transcription& tr, std::vector<double>& x, int j, const Quat& q, const Vec3& w, const Vec3& u) {
+  const double vals[4] = {q.w(), q.x(), q.y(), q.z()};
+  for (int i = 0; i < 4; ++i) x[static_cast<std::size_t>(tr.var(j, kQ + i))] = vals[i];
+  for (int i = 0; i < 3; ++i) {
+    x[static_cast<std::size_t>(tr.var(j, kW + i))] = w(i) / tr.w_ref_rad_per_s();
+    x[static_cast<std::size_t>(tr.var(j, kUp + i))] = std::clamp(u(i), 0.0, 1.0);
+    x[static_cast<std::size_t>(tr.var(j, kUm + i))] = std::clamp(-u(i), 0.0, 1.0);
+  }
+}
+
+void integrate_sun_state(const Transcription& tc, std::vector<double>& x) {
+  const double c = tc.h() * tc.sun_integral_gain();
+  const auto rho = [&](int j) { return x[static_cast<std::size_t>(tc.var(j, kRho))]; };
+  for (int k = 0; k < tc.segments(); ++k) {
+    const int a = 2 * k;
+    const double Sa = x[static_cast<std::size_t>(tc.var(a, kS))];
+    x[static_cast<std::size_t>(tc.var(a + 1, kS))] = Sa + c * (5 * rho(a) + 8 * rho(a + 1) - rho(a + 2)) / 24.0;
+    x[static_cast<std::size_t>(tc.var(a + 2, kS))] = Sa + c * (rho(a) + 4 * rho(a + 1) + rho(a + 2)) / 6.0;
+  }
+}
+
+void set_sun_rate(const Transcription& tc, std::vector<double>& x, int j) {
+  Eigen::Matrix<double, 7, 1> qw;
+  for (int i = 0; i < 7; ++i) qw(i) = x[static_cast<std::size_t>(tc.var(j, i))];
+  const double sun_rate_sq = tc.point_function<double>(j, qw)(kOutSunRate);
+  x[static_cast<std::size_t>(tc.var(j, kRho))] = 0.999 * std::sqrt(std::max(0.0, sun_rate_sq));
+}
+
+}  // namespace
+
 std::vector<NamedStart> standard_starts(const Transcription& tr, const ephem::EphemerisModel& ephemeris) {
   const PlanRequest& rq = tr.request();
   std::vector<NamedStart> out;
@@ -80,13 +114,7 @@ std::vector<double> guess_from_path(const Transcription& tr, const ephem::Epheme
     const ephem::OrbitState o = ephemeris.orbit().state(t);
     const Vec3 tau = spacecraft::inverse_dynamics_torque_B(tr.model(), q, w, wdot, {o.r_I, o.v_I});
     const Vec3 u = tau.cwiseQuotient(tr.torque_bound_nm());
-    const double vals[4] = {q.w(), q.x(), q.y(), q.z()};
-    for (int i = 0; i < 4; ++i) x[static_cast<std::size_t>(tr.var(j, kQ + i))] = vals[i];
-    for (int i = 0; i < 3; ++i) {
-      x[static_cast<std::size_t>(tr.var(j, kW + i))] = w(i) / tr.w_ref_rad_per_s();
-      x[static_cast<std::size_t>(tr.var(j, kUp + i))] = std::clamp(u(i), 0.0, 1.0);
-      x[static_cast<std::size_t>(tr.var(j, kUm + i))] = std::clamp(-u(i), 0.0, 1.0);
-    }
+    set_point(tr, x, j, q, w, u);
   }
   return x;
 }
@@ -97,43 +125,11 @@ std::vector<double> lift_to_tcopm(const Transcription& opm, const std::vector<do
   for (int j = 0; j < P; ++j) {
     for (int i = 0; i < kOpmVarsPerPoint; ++i)
       x[static_cast<std::size_t>(tc.var(j, i))] = x_opm[static_cast<std::size_t>(opm.var(j, i))];
-    Eigen::Matrix<double, 7, 1> qw;
-    for (int i = 0; i < 7; ++i) qw(i) = x[static_cast<std::size_t>(tc.var(j, i))];
-    const double sun_rate_sq = tc.point_function<double>(j, qw)(kOutSunRate);
-    x[static_cast<std::size_t>(tc.var(j, kRho))] = 0.999 * std::sqrt(std::max(0.0, sun_rate_sq));
+    set_sun_rate(tc, x, j);
   }
-  const double c = tc.h() * tc.sun_integral_gain();
-  const auto rho = [&](int j) { return x[static_cast<std::size_t>(tc.var(j, kRho))]; };
-  for (int k = 0; k < tc.segments(); ++k) {
-    const int a = 2 * k;
-    const double Sa = x[static_cast<std::size_t>(tc.var(a, kS))];
-    x[static_cast<std::size_t>(tc.var(a + 1, kS))] = Sa + c * (5 * rho(a) + 8 * rho(a + 1) - rho(a + 2)) / 24.0;
-    x[static_cast<std::size_t>(tc.var(a + 2, kS))] = Sa + c * (rho(a) + 4 * rho(a + 1) + rho(a + 2)) / 6.0;
-  }
+  integrate_sun_state(tc, x);
   return x;
 }
-
-namespace {
-
-void integrate_sun_state(const Transcription& tc, std::vector<double>& x) {
-  const double c = tc.h() * tc.sun_integral_gain();
-  const auto rho = [&](int j) { return x[static_cast<std::size_t>(tc.var(j, kRho))]; };
-  for (int k = 0; k < tc.segments(); ++k) {
-    const int a = 2 * k;
-    const double Sa = x[static_cast<std::size_t>(tc.var(a, kS))];
-    x[static_cast<std::size_t>(tc.var(a + 1, kS))] = Sa + c * (5 * rho(a) + 8 * rho(a + 1) - rho(a + 2)) / 24.0;
-    x[static_cast<std::size_t>(tc.var(a + 2, kS))] = Sa + c * (rho(a) + 4 * rho(a + 1) + rho(a + 2)) / 6.0;
-  }
-}
-
-void set_sun_rate(const Transcription& tc, std::vector<double>& x, int j) {
-  Eigen::Matrix<double, 7, 1> qw;
-  for (int i = 0; i < 7; ++i) qw(i) = x[static_cast<std::size_t>(tc.var(j, i))];
-  const double sun_rate_sq = tc.point_function<double>(j, qw)(kOutSunRate);
-  x[static_cast<std::size_t>(tc.var(j, kRho))] = 0.999 * std::sqrt(std::max(0.0, sun_rate_sq));
-}
-
-}  // namespace
 
 std::vector<double> guess_from_plan(const Transcription& tr, const OptimalPlan& plan) {
   std::vector<double> x(static_cast<std::size_t>(tr.n_vars()), 0.0);
@@ -146,13 +142,7 @@ std::vector<double> guess_from_plan(const Transcription& tr, const OptimalPlan& 
     prev = q;
     const Vec3 w = j == 0 ? tr.w0_B() : (j == tr.points() - 1 ? tr.wf_B() : r.w_B);
     const Vec3 u = plan.control_torque_B(t).cwiseQuotient(tr.torque_bound_nm());
-    const double vals[4] = {q.w(), q.x(), q.y(), q.z()};
-    for (int i = 0; i < 4; ++i) x[static_cast<std::size_t>(tr.var(j, kQ + i))] = vals[i];
-    for (int i = 0; i < 3; ++i) {
-      x[static_cast<std::size_t>(tr.var(j, kW + i))] = w(i) / tr.w_ref_rad_per_s();
-      x[static_cast<std::size_t>(tr.var(j, kUp + i))] = std::clamp(u(i), 0.0, 1.0);
-      x[static_cast<std::size_t>(tr.var(j, kUm + i))] = std::clamp(-u(i), 0.0, 1.0);
-    }
+    set_point(tr, x, j, q, w, u);
     if (tr.thermal()) set_sun_rate(tr, x, j);
   }
   if (tr.thermal()) integrate_sun_state(tr, x);

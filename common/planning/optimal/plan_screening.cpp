@@ -23,9 +23,10 @@ thermal::SsvReport ssv_of(const trajectory::Trajectory& t, const thermal::SsvThr
 ClosedLoopFlight fly_closed_loop(const ReferenceSource& reference, double t0_s, double tf_s, const Quat& q_B_Lf,
                                  const spacecraft::SpacecraftModel& model, const ephem::EphemerisModel& ephemeris,
                                  double control_rate_hz, double sample_dt_s,
-                                 const std::optional<spacecraft::AttitudeState>& initial) {
+                                 const std::optional<spacecraft::AttitudeState>& initial,
+                                 const spacecraft::ActuatorSimOptions& sim_options) {
   const double dt = 1.0 / control_rate_hz;
-  spacecraft::ActuatorSimCore sim(model);
+  spacecraft::ActuatorSimCore sim(model, sim_options);
   const ReferencePoint r0 = reference(t0_s);
   const spacecraft::AttitudeState s0 = initial.value_or(spacecraft::AttitudeState{r0.q_B_I, r0.w_B});
   sim.reset(t0_s, s0.q_B_I, s0.w_B);
@@ -50,6 +51,7 @@ ClosedLoopFlight fly_closed_loop(const ReferenceSource& reference, double t0_s, 
     sum_sq_error += err_deg * err_deg;
     out.feedforward_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(ref.tau_ctrl_B, model) * dt;
     out.command_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(tick.tau_cmd_B, model) * dt;
+    out.feedback_ideal_kg += spacecraft::ideal_propellant_rate_kg_per_s(tick.tau_cmd_B - ref.tau_ctrl_B, model) * dt;
     if ((k + 1) % every == 0 || k + 1 == ticks) record(tick.t_s, tick.q_B_I, tick.w_B, tick.tau_applied_B);
   }
   out.propellant_kg = tick.propellant_used_kg;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planning/optimal/planner.hpp"
+#include "spacecraft/actuator_sim.hpp"
 #include "spacecraft/integrator.hpp"
 #include "thermal/ssv_report.hpp"
 #include "thermal/ssv_thresholds.hpp"
@@ -23,21 +24,25 @@ struct ClosedLoopFlight {
   double max_tracking_error_deg = 0.0;
   double rms_tracking_error_deg = 0.0;   // over the control ticks
   // Where the propellant goes (ideal L1, Σ_i |τ_i| / (L_i Isp g0) dt over the ticks): of the streamed feed-forward
-  // alone, and of the saturated controller demand (feed-forward + feedback) before the PWM quantises it.
+  // alone, of the saturated controller demand (feed-forward + feedback) before the PWM quantises it, and of the
+  // feedback alone (demand − feed-forward: what the controller adds on top of the plan).
   double feedforward_ideal_kg = 0.0;
   double command_ideal_kg = 0.0;
+  double feedback_ideal_kg = 0.0;
   bool tracked_throughout = true;        // never left TRACKING mode
 };
 
 using ReferenceSource = std::function<ReferencePoint(double t_s)>;
 
 // Flies [t0, tf] at `control_rate_hz` from the plan's start state (or `initial`, e.g. a dispersed one), one
-// command per tick. `model` is the truth the simulator integrates (the plan may have used another).
+// command per tick. `model` is the truth the simulator integrates (the plan may have used another);
+// `sim_options` the simulator's (controller design, limits), the service defaults unless given.
 ClosedLoopFlight fly_closed_loop(const ReferenceSource& reference, double t0_s, double tf_s,
                                  const math::Quat& q_B_Lf, const spacecraft::SpacecraftModel& model,
                                  const ephem::EphemerisModel& ephemeris, double control_rate_hz = 10.0,
                                  double sample_dt_s = 1.0,
-                                 const std::optional<spacecraft::AttitudeState>& initial = std::nullopt);
+                                 const std::optional<spacecraft::AttitudeState>& initial = std::nullopt,
+                                 const spacecraft::ActuatorSimOptions& sim_options = {});
 
 struct BetaSweepRow {
   double beta_deg = 0.0;

@@ -27,6 +27,10 @@ import tempfile
 import time
 import uuid
 
+SUPPORT_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "support")
+sys.path.insert(0, SUPPORT_DIR)
+import launcher_run  # noqa: E402  (tests/integration/support, shared with the launcher tests)
+
 # One DDS domain per case, so that cases can run in parallel with each other and with other tests.
 DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44, "opm": 55,
            "optimal_reject_abort": 56}
@@ -194,37 +198,19 @@ class Case:
         return pids
 
     def launcher_output(self):
-        with open(self.launcher_out, errors="replace") as f:
-            return f.read()
+        return launcher_run.read_text(self.launcher_out)
 
     def service_log(self, name):
-        try:
-            with open(os.path.join(self.log_dir, name + ".log"), errors="replace") as f:
-                return f.read()
-        except FileNotFoundError:
-            return ""
+        return launcher_run.read_service_log(self.log_dir, name)
 
     def pids(self):
-        try:
-            with open(self.pid_file) as f:
-                pids = {name: int(pid) for name, pid in (line.split() for line in f if line.strip())}
-        except (FileNotFoundError, ValueError):
-            return {}
+        pids = launcher_run.read_pid_file(self.pid_file)
         for name, pid in pids.items():
             self.seen_pids.setdefault(name, set()).add(pid)
         return pids
 
     def wait_for(self, what, predicate, timeout):
-        deadline = time.monotonic() + timeout
-        while True:
-            value = predicate()
-            if value:
-                return value
-            if self.launcher is not None and self.launcher.poll() is not None:
-                raise AssertionError(f"the launcher exited ({self.launcher.returncode}) while waiting for {what}")
-            if time.monotonic() > deadline:
-                raise AssertionError(f"timed out after {timeout} s (wall) waiting for {what}")
-            time.sleep(0.1)
+        return launcher_run.wait_until(what, predicate, timeout, self.launcher)
 
     def stop_graph(self):
         """SIGTERM the launcher as an operator's Ctrl-C would; it must stop every service cleanly (exit 0)."""

@@ -17,6 +17,9 @@ import time
 import uuid
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, os.pardir, "support"))
+import launcher_run  # noqa: E402  (tests/integration/support, shared with the graph tests)
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 LAUNCHER = os.path.join(REPO, "deploy", "gnc-launch")
 GRAPH = os.path.join(HERE, "test_graph.json")
@@ -133,32 +136,16 @@ class Run:
                                          env=env, start_new_session=True)
 
     def output(self):
-        with open(self.out_path, errors="replace") as f:
-            return f.read()
+        return launcher_run.read_text(self.out_path)
 
     def log(self, name):
-        try:
-            with open(os.path.join(self.log_dir, name + ".log"), errors="replace") as f:
-                return f.read()
-        except FileNotFoundError:
-            return ""
+        return launcher_run.read_service_log(self.log_dir, name)
 
     def pids(self):
-        try:
-            with open(self.pid_file) as f:
-                return {name: int(pid) for name, pid in (line.split() for line in f if line.strip())}
-        except FileNotFoundError:
-            return {}
+        return launcher_run.read_pid_file(self.pid_file)
 
     def wait_for(self, what, predicate, timeout=20):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            value = predicate()
-            if value:
-                return value
-            check(self.proc.poll() is None, f"launcher exited ({self.proc.returncode}) while waiting for {what}")
-            time.sleep(0.05)
-        raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+        return launcher_run.wait_until(what, predicate, timeout, self.proc, poll_s=0.05)
 
     def wait_line(self, pattern, timeout=20):
         return self.wait_for(f"output matching {pattern!r}",

@@ -1,6 +1,7 @@
 // Lower bounds on F (Δa and eccentricity-vector terms, plane term).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "rendezvous/bounds.hpp"
@@ -34,16 +35,18 @@ TEST(rendezvous_LowerBound, NeverAboveAnyStrategyThatSatisfiesTheEquations) {
 }
 
 TEST(rendezvous_LowerBound, SeedCaseValues) {
-  // Case 1: the reference is already optimal, F = |B₁ + B₃| = 101.698 (DESIGN §10).
+  // Case 1: the reference is already optimal, F = |B₁ + B₃| = 34.491 + 67.207 = 101.698 (seed Table 1, DESIGN §10).
   const auto c1 = test::load_seed_case("atv_case1_coplanar.json");
   const auto lb1 = lower_bound(c1.b);
   EXPECT_NEAR(lb1.delta_a_mps, 101.698, 1e-9);
   EXPECT_NEAR(lb1.total_mps, c1.reference->total_dv_mps(), 0.005);
-  // Case 2: the eccentricity term dominates, ½ |(B₁ + 2B₃, B₂)| ≈ 197.3 m/s (the linear optimum).
+  // Case 2: the eccentricity term dominates, ½ |(B₁ + 2B₃, B₂)| ≈ 197.3 m/s (the linear optimum), here from the
+  // seed's B (Table 3: B₁ = −50.792, B₂ = −208.262, B₃ = 192.973) by hand.
   const auto lb2 = lower_bound(test::load_seed_case("atv_case2_coplanar.json").b);
-  EXPECT_NEAR(lb2.eccentricity_mps, 197.3, 0.05);
+  EXPECT_NEAR(lb2.eccentricity_mps, 0.5 * std::hypot(-50.792 + 2.0 * 192.973, -208.262), 1e-9);
   EXPECT_EQ(lb2.total_mps, lb2.eccentricity_mps);
-  // Case 3: Δa term with the plane term in quadrature.
+  // Case 3: Δa term with the plane term in quadrature; the seed's B (Table 5): B₁ + B₃ = 107.91 + 56.219 = 164.129,
+  // (B₅, B₆) = (−0.529, −4.997).
   const auto lb3 = lower_bound(test::load_seed_case("atv_case3_noncoplanar.json").b);
   EXPECT_NEAR(lb3.out_of_plane_mps, std::hypot(0.529, 4.997), 1e-12);
   EXPECT_NEAR(lb3.total_mps, std::hypot(164.129, lb3.out_of_plane_mps), 1e-9);

@@ -1,6 +1,7 @@
 // Constrained optimum over a dense grid (Ipopt), against the seed's reference and split strategies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -91,12 +92,17 @@ TEST_P(SeedOptimum, CappedAtTheSplitsLargestBurnNeverAboveTheSplit) {
 INSTANTIATE_TEST_SUITE_P(rendezvous_AtvCases, SeedOptimum, ::testing::ValuesIn(test::seed_case_files()));
 
 // Case 2 (κ fitted): the 4-impulse "optimum" of Table 3 (204.30 m/s) is not optimal; the linear optimum is at
-// the e-vector bound, 197.3 m/s (DESIGN §10).
+// the e-vector bound ½ |(B₁ + 2B₃, B₂)| = 197.3 m/s (DESIGN §10). On the 1° grid a tangential burn can turn the
+// e-vector within ½° of any direction, which costs at most 1/cos ½° − 1 = 3.8e-5 more (7.5e-3 m/s), and the
+// pricing stops within 1e-5 F (optimum.hpp, 2e-3 m/s): 0.01 m/s above the bound covers both.
 TEST(rendezvous_Optimum, Case2ReachesTheLinearOptimum) {
   const auto p = prepare("atv_case2_coplanar.json");
   const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
   ASSERT_TRUE(r.solved);
-  EXPECT_LE(r.strategy.total_dv_mps(), 197.5);
+  const LowerBound lb = lower_bound(p.c.b);
+  EXPECT_EQ(lb.total_mps, lb.eccentricity_mps);
+  EXPECT_LE(r.strategy.total_dv_mps(), lb.total_mps + 0.01);
+  EXPECT_LT(r.strategy.total_dv_mps(), *p.c.reference_total_dv_mps);  // beats Table 3's 204.30 m/s
 }
 
 TEST(rendezvous_Optimum, RevolutionCapIsRespected) {
@@ -122,7 +128,8 @@ TEST(rendezvous_Optimum, TightCapsAreRespectedAndNeverBeatTheUncappedOptimum) {
   ASSERT_TRUE(r.solved) << r.solver_status;
   check_caps(r, p.options, p.grid);
   EXPECT_GE(r.strategy.total_dv_mps(), free.strategy.total_dv_mps() - kSlackMps);
-  EXPECT_GE(r.strategy.maneuvers.size(), 20u);  // ≥ 197.3 m/s in burns of ≤ 10 m/s
+  // F ≥ the lower bound (197.3 m/s) in burns of ≤ 10 m/s: at least ⌈197.3 / 10⌉ = 20 of them.
+  EXPECT_GE(double(r.strategy.maneuvers.size()), std::ceil(lower_bound(p.c.b).total_mps / *p.options.cap_per_burn_mps));
   EXPECT_LE(r.residual.relative, 1e-9);
 }
 

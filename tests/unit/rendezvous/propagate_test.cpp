@@ -83,8 +83,9 @@ TEST(rendezvous_Propagation, SeedStrategiesMissWithinTheLinearTheorysOrder) {
     EXPECT_NEAR(r.relative_speed_mps, c.orbit.speed_mps() * r.miss_distance_m / c.orbit.semi_major_axis_m,
                 0.2 * r.relative_speed_mps);
     EXPECT_LT(r.start_time_s, 0.0);
-    // The implied initial phase (chaser behind) is the seed's stated phasing (30.7°, 29.5°) to within the
-    // free drift's O(ε) error over the ≈ 11 rad it drifts (≈ 0.3 rad).
+    // The implied initial phase (chaser behind) is near the seed's stated phasing (30.7° case 1, 29.5° cases
+    // 2–3). A sanity band, not a derived bound: ±10° is a third of the phase, ≈ 6ε at the cases' ε ≤ 0.052 (the
+    // linear theory's O(ε) relative error with twice the constant 3 used above); measured 28.3°, 28.9°, 25.2°.
     EXPECT_LT(r.initial_phase_rad, -20.0 * M_PI / 180.0);
     EXPECT_GT(r.initial_phase_rad, -40.0 * M_PI / 180.0);
   }

@@ -1,2 +1,2 @@
-gnc_unit_test(trajectory_tests csv_test.cpp kinematic_test.cpp)
+gnc_unit_test(trajectory_tests csv_test.cpp ephemeris_sampling_test.cpp kinematic_test.cpp)
 target_link_libraries(trajectory_tests PRIVATE gnc_trajectory_csv)

@@ -57,15 +57,22 @@ TEST(PlanningDispersion, EveryDrawIsWithinItsBoundAndPhysical) {
     max_density = std::max(max_density, d.density_scale);
     sum_log_density += std::log(d.density_scale);
   }
-  // Coverage: with 2000 uniform draws the chance that no element reaches 90 % of its bound is 0.9^2000 ≈ 0.
+  // Coverage: each element's factor and each rate axis is uniform on ±bound, so a draw reaches 90 % of the
+  // bound with probability 0.1; none in 2000 draws has chance 0.9^2000 ≈ 1e-92.
   EXPECT_GT(max_frac, 0.9 * spec.inertia_fraction);
   EXPECT_GT(max_rate, 0.9 * spec.rate_deg_per_s);
-  EXPECT_LT(min_density, 0.55);
-  EXPECT_GT(max_density, 1.8);
-  // Angle uniform on [0, 1°]: mean 0.5°, standard error 0.289/√2000 = 0.0065° → 5σ tolerance 0.033°.
-  EXPECT_NEAR(sum_angle / kDraws, 0.5 * spec.attitude_deg, 0.033);
-  // log-uniform density on [ln 0.5, ln 2]: mean of ln = 0, std 0.400 → standard error 0.0089, 5σ = 0.045.
-  EXPECT_NEAR(sum_log_density / kDraws, 0.0, 0.045);
+  // Density log-uniform on [min, max] = [0.5, 2]: P(d < 1.1 min) = ln 1.1 / ln(max/min) = 0.069 per draw, so no
+  // draw below it in 2000 has chance 0.931^2000 ≈ e^-142; likewise above 0.9 max (ln(1/0.9) / ln 4 = 0.076).
+  EXPECT_LT(min_density, 1.1 * spec.density_min);
+  EXPECT_GT(max_density, 0.9 * spec.density_max);
+  // Angle uniform on [0, A]: mean A/2, standard deviation A/√12 → standard error 0.0065 A over 2000 draws, 5σ
+  // = 0.032 A.
+  EXPECT_NEAR(sum_angle / kDraws, 0.5 * spec.attitude_deg, 0.033 * spec.attitude_deg);
+  // ln d uniform on [ln min, ln max]: mean (ln min + ln max)/2 = 0, std ln(max/min)/√12 = 0.400 → standard
+  // error 0.0089, 5σ = 0.045.
+  const double log_width = std::log(spec.density_max / spec.density_min);
+  EXPECT_NEAR(sum_log_density / kDraws, 0.5 * (std::log(spec.density_min) + std::log(spec.density_max)),
+              5.0 * log_width / std::sqrt(12.0 * kDraws));
 }
 
 TEST(PlanningDispersion, NonPhysicalDrawsAreRedrawnNearTheTriangleLimit) {

@@ -41,6 +41,7 @@ class Reader {
   }
 
   bool has(const char* key) const { return j_.contains(key) && !j_.at(key).is_null(); }
+  bool is_null(const char* key) const { return j_.contains(key) && j_.at(key).is_null(); }
 
   double number(const char* key) const {
     if (!has(key)) fail(key, "missing (a number is required)");
@@ -324,7 +325,7 @@ RendezvousCase parse_case(const json& j, const std::string& source) {
   if (r.has("optimum")) {
     const Reader o = r.child("optimum");
     o.allow_only({"grid_step_deg", "span_h", "psi_max_rad", "windows", "include_points", "components",
-                  "cap_per_burn_mps", "cap_per_revolution_mps"});
+                  "cap_per_burn_mps", "cap_per_revolution_mps", "min_altitude_km"});
     OptimumSpec spec;
     spec.grid_step_rad = grid_step(o);
     const int spans = int(o.has("span_h")) + int(o.has("psi_max_rad")) + int(o.has("windows"));
@@ -353,6 +354,17 @@ RendezvousCase parse_case(const json& j, const std::string& source) {
     if (spec.cap_per_burn_mps && *spec.cap_per_burn_mps <= 0.0) o.fail("cap_per_burn_mps", "must be positive");
     if (spec.cap_per_revolution_mps && *spec.cap_per_revolution_mps <= 0.0) {
       o.fail("cap_per_revolution_mps", "must be positive");
+    }
+    if (o.is_null("min_altitude_km")) {
+      spec.min_altitude_m.reset();
+    } else if (o.has("min_altitude_km")) {
+      const double h = o.number("min_altitude_km");
+      const double ref_km = (c.orbit.semi_major_axis_m - c.orbit.earth.radius_m) / 1e3;
+      if (h < 0.0) o.fail("min_altitude_km", "must be at least 0 km (null: no altitude constraint)");
+      if (h >= ref_km) {
+        o.fail("min_altitude_km", "must be below the station's orbit altitude (" + std::to_string(ref_km) + " km)");
+      }
+      spec.min_altitude_m = h * 1e3;
     }
     c.optimum = spec;
   }

@@ -41,6 +41,8 @@ struct SplitSpec {
   WeightForm form = WeightForm::uniform;
 };
 
+inline constexpr double kDefaultMinAltitudeM = 200e3;
+
 struct OptimumSpec {
   double grid_step_rad = 0.0;
   std::optional<double> span_psi_rad;  // uniform grid ψ ∈ [0, span]
@@ -49,6 +51,10 @@ struct OptimumSpec {
   std::optional<Components> components;
   std::optional<double> cap_per_burn_mps;
   std::optional<double> cap_per_revolution_mps;
+  // Lowest chaser altitude of the linear theory from the grid's first point (optimum.hpp); "min_altitude_km":
+  // null disables it. Default 200 km: above the altitudes where drag decays a vehicle's orbit within days,
+  // and below the lowest altitude of the seed's reference strategies (330–395 km propagated).
+  std::optional<double> min_altitude_m = kDefaultMinAltitudeM;
 };
 
 struct RendezvousCase {

@@ -112,16 +112,28 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
     o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
     o.cap_per_burn_mps = c.optimum->cap_per_burn_mps;
     o.cap_per_revolution_mps = c.optimum->cap_per_revolution_mps;
+    const std::optional<double> floor_m = a.min_altitude_m ? (*a.min_altitude_m < 0.0 ? std::nullopt : a.min_altitude_m)
+                                                           : c.optimum->min_altitude_m;
+    if (floor_m) {
+      o.altitude_floor = AltitudeFloor{*floor_m, c.orbit.semi_major_axis_m - c.orbit.earth.radius_m,
+                                       c.orbit.mean_motion_rad_per_s()};
+    }
     if (a.cap_per_burn_mps) o.cap_per_burn_mps = a.cap_per_burn_mps;
     if (a.cap_per_revolution_mps) o.cap_per_revolution_mps = a.cap_per_revolution_mps;
-    auto r = constrained_optimum(model, grid, c.b, o);
+    OptimumResult r;
+    try {
+      r = constrained_optimum(model, grid, c.b, o);
+    } catch (const std::invalid_argument& e) {
+      input_error(file, std::string("optimum: ") + e.what());
+    }
     if (!r.solved) {
-      input_error(file, "optimum: no solution on this grid (" + r.solver_status +
-                            "): the caps may be infeasible for this case");
+      input_error(file, "optimum: no solution on this grid (" + r.solver_status + "): the caps" +
+                            (o.altitude_floor ? " or the minimum altitude" : "") + " may be infeasible for this case");
     }
     out.chosen = r.strategy;
     out.method = "optimal";
-    out.optimum = CasePlanOptimum{to_string(o.components), std::move(r), o.cap_per_burn_mps, o.cap_per_revolution_mps};
+    out.optimum = CasePlanOptimum{to_string(o.components), std::move(r), o.cap_per_burn_mps, o.cap_per_revolution_mps,
+                                  floor_m};
   }
   out.residual = model.residual(out.chosen, c.b);
 
@@ -237,6 +249,11 @@ json case_plan_json(const CasePlanResult& r) {
                       {"base_total_dv_mps", r.base.total_dv_mps()}};
     out["optimum"]["cap_per_burn_mps"] = optional_json(r.optimum->cap_per_burn_mps);
     out["optimum"]["cap_per_revolution_mps"] = optional_json(r.optimum->cap_per_revolution_mps);
+    out["optimum"]["min_altitude_km"] =
+        r.optimum->min_altitude_m ? json(*r.optimum->min_altitude_m / 1e3) : json(nullptr);
+    out["optimum"]["min_linear_altitude_km"] =
+        o.min_linear_altitude_m ? json(*o.min_linear_altitude_m / 1e3) : json(nullptr);
+    out["optimum"]["altitude_rows"] = o.altitude_rows;
   }
   out["method"] = r.method;
   out["maneuvers"] = maneuvers_json(r.chosen, r.rendezvous);

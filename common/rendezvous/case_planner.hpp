@@ -26,6 +26,7 @@ struct CasePlanOptions {
   bool optimal = false;                // constrained optimum over the case's grid
   std::optional<double> cap_per_burn_mps;        // overrides the case's cap (with optimal)
   std::optional<double> cap_per_revolution_mps;  // overrides the case's cap (with optimal)
+  std::optional<double> min_altitude_m;          // overrides the case's floor (with optimal); < 0: none
   std::string kappa;                   // override: zero | j2 | fitted | a number; empty: the case's
   bool propagate = true;               // validation by propagation (if the case asks for it)
 };
@@ -61,6 +62,7 @@ struct CasePlanOptimum {
   OptimumResult result;
   std::optional<double> cap_per_burn_mps;
   std::optional<double> cap_per_revolution_mps;
+  std::optional<double> min_altitude_m;  // the altitude floor applied, if any
 };
 
 struct CasePlanResult {

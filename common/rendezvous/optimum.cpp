@@ -39,6 +39,34 @@ struct Problem {
   int revolution_caps = 0;            // R
   double burn_cap = kIpoptInfinity;
   double revolution_cap = kIpoptInfinity;
+  // Altitude-floor rows (optimum.hpp): row r reads Σ_j g_rjᵀ Δv_j ≤ alt_h[r] (m/s), g_rj = −A₁(ψ_j − ψ_r) over
+  // the k components, zero for ψ_j < ψ_r (impulses after the sampled time).
+  std::vector<double> psi;               // per point
+  double kappa = 0.0;
+  std::vector<double> alt_psi;
+  std::vector<Eigen::VectorXd> alt_g;    // J k each, unscaled
+  std::vector<double> alt_h;             // unscaled
+  std::vector<double> alt_scale;         // max |coefficient| of the row
+  int alt_rows() const { return int(alt_psi.size()); }
+  // Coefficients of row r on the components at point j, scaled by the row's scale.
+  Eigen::VectorXd alt_coef(int r, int j) const {
+    return alt_g[std::size_t(r)].segment(Eigen::Index(j) * comps, comps) / alt_scale[std::size_t(r)];
+  }
+  void add_altitude_row(double psi_s, double rhs) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(Eigen::Index(points) * comps);
+    for (int j = 0; j < points && psi[std::size_t(j)] >= psi_s; ++j) {
+      const double th = (psi[std::size_t(j)] - psi_s) * (1.0 - kappa);
+      for (int c = 0; c < comps; ++c) {
+        const Axis a = axes[std::size_t(c)];
+        g[Eigen::Index(j) * comps + c] =
+            a == Axis::tangential ? -2.0 * (1.0 - std::cos(th)) : a == Axis::radial ? -std::sin(th) : 0.0;
+      }
+    }
+    alt_psi.push_back(psi_s);
+    alt_scale.push_back(std::max(1e-12, g.cwiseAbs().maxCoeff()));
+    alt_g.push_back(std::move(g));
+    alt_h.push_back(rhs);
+  }
 };
 
 // A column of the restricted LP: a unit direction u at grid point j (coefficients A_j u); its variable is
@@ -59,8 +87,11 @@ class RestrictedLp final : public Ipopt::TNLP {
   static constexpr double kArtificialCost = 1e4;
 
   RestrictedLp(const Problem& p, const std::vector<Column>& cols) : p_(p), cols_(cols) {
+    col_alt_.resize(cols.size());
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const int j = cols[c].point;
+      col_alt_[c].resize(p.alt_rows());
+      for (int r = 0; r < p.alt_rows(); ++r) col_alt_[c][Eigen::Index(r)] = p.alt_coef(r, j).dot(cols[c].u);
       if (p.burn_cap < kIpoptInfinity) {
         auto [it, inserted] = point_row_.try_emplace(j, int(point_row_.size()));
         static_cast<void>(inserted);
@@ -85,11 +116,13 @@ class RestrictedLp final : public Ipopt::TNLP {
     return it == rev_row_.end() ? -1 : p_.rows + int(point_row_.size()) + it->second;
   }
   Index column_count() const { return Index(cols_.size()); }
+  int alt_row(int r) const { return p_.rows + int(point_row_.size() + rev_row_.size()) + r; }
+  Index alt_artificial(int r) const { return column_count() + 2 * p_.rows + r; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
-    n = column_count() + 2 * p_.rows;
-    m = p_.rows + Index(point_row_.size() + rev_row_.size());
-    nnz_jac_g = 0;
+    n = column_count() + 2 * p_.rows + p_.alt_rows();
+    m = p_.rows + Index(point_row_.size() + rev_row_.size()) + p_.alt_rows();
+    nnz_jac_g = (column_count() + 1) * p_.alt_rows();
     for (const auto& col : cols_) {
       nnz_jac_g += p_.rows;
       if (point_cap_row(col.point) >= 0) ++nnz_jac_g;
@@ -110,6 +143,9 @@ class RestrictedLp final : public Ipopt::TNLP {
     for (Index c = p_.rows; c < m; ++c) g_l[c] = -kIpoptInfinity;
     for (const auto& [j, row] : point_row_) g_u[p_.rows + row] = p_.burn_cap;
     for (const auto& [k, row] : rev_row_) g_u[p_.rows + Index(point_row_.size()) + row] = p_.revolution_cap;
+    for (int r = 0; r < p_.alt_rows(); ++r) {
+      g_u[alt_row(r)] = p_.alt_h[std::size_t(r)] / p_.alt_scale[std::size_t(r)];
+    }
     return true;
   }
 
@@ -138,8 +174,10 @@ class RestrictedLp final : public Ipopt::TNLP {
       for (int r = 0; r < p_.rows; ++r) g[r] += col.a[r] * x[i];
       if (const int row = point_cap_row(col.point); row >= 0) g[row] += x[i];
       if (const int row = rev_cap_row(p_.revolution_index[std::size_t(col.point)]); row >= 0) g[row] += x[i];
+      for (int r = 0; r < p_.alt_rows(); ++r) g[alt_row(r)] += col_alt_[std::size_t(i)][r] * x[i];
     }
     for (int r = 0; r < p_.rows; ++r) g[r] += x[column_count() + 2 * r] - x[column_count() + 2 * r + 1];
+    for (int r = 0; r < p_.alt_rows(); ++r) g[alt_row(r)] -= x[alt_artificial(r)];
     return true;
   }
 
@@ -160,11 +198,13 @@ class RestrictedLp final : public Ipopt::TNLP {
       for (int r = 0; r < p_.rows; ++r) put(r, i, col.a[r]);
       if (const int row = point_cap_row(col.point); row >= 0) put(row, i, 1.0);
       if (const int row = rev_cap_row(p_.revolution_index[std::size_t(col.point)]); row >= 0) put(row, i, 1.0);
+      for (int r = 0; r < p_.alt_rows(); ++r) put(alt_row(r), i, col_alt_[std::size_t(i)][r]);
     }
     for (int r = 0; r < p_.rows; ++r) {
       put(r, column_count() + 2 * r, 1.0);
       put(r, column_count() + 2 * r + 1, -1.0);
     }
+    for (int r = 0; r < p_.alt_rows(); ++r) put(alt_row(r), alt_artificial(r), -1.0);
     return e == nele;
   }
 
@@ -183,6 +223,7 @@ class RestrictedLp final : public Ipopt::TNLP {
  private:
   const Problem& p_;
   const std::vector<Column>& cols_;
+  std::vector<Eigen::VectorXd> col_alt_;  // per column: its coefficient in each altitude row (scaled)
   std::map<int, int> point_row_;
   std::map<int, int> rev_row_;
 };
@@ -201,6 +242,9 @@ class ConicNlp final : public Ipopt::TNLP {
   ConicNlp(const Problem& p, const std::vector<int>& points, const std::vector<Eigen::VectorXd>& start)
       : p_(p), points_(points), start_(start) {
     for (int j : points) {
+      Eigen::MatrixXd a(p.alt_rows(), p.comps);
+      for (int r = 0; r < p.alt_rows(); ++r) a.row(r) = p.alt_coef(r, j).transpose();
+      alt_.push_back(std::move(a));
       const int rev = p.revolution_index[std::size_t(j)];
       if (rev >= 0) {
         auto [it, inserted] = rev_row_.try_emplace(rev, int(rev_row_.size()));
@@ -216,12 +260,13 @@ class ConicNlp final : public Ipopt::TNLP {
     const auto it = rev_row_.find(rev);
     return it == rev_row_.end() ? -1 : p_.rows + int(points_.size()) + it->second;
   }
+  int alt_row(int r) const { return p_.rows + int(points_.size() + rev_row_.size()) + r; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     const Index q = Index(points_.size());
     n = q * (1 + p_.comps);
-    m = p_.rows + q + Index(rev_row_.size());
-    nnz_jac_g = q * p_.comps * p_.rows + q * (1 + p_.comps);
+    m = p_.rows + q + Index(rev_row_.size()) + p_.alt_rows();
+    nnz_jac_g = q * p_.comps * (p_.rows + p_.alt_rows()) + q * (1 + p_.comps);
     for (int j : points_) nnz_jac_g += rev_cap_row(p_.revolution_index[std::size_t(j)]) >= 0 ? 1 : 0;
     nnz_h_lag = q * p_.comps * (p_.comps + 1) / 2;
     style = C_STYLE;
@@ -242,6 +287,9 @@ class ConicNlp final : public Ipopt::TNLP {
     for (Index c = p_.rows + Index(points_.size()); c < m; ++c) {
       g_l[c] = -kIpoptInfinity;
       g_u[c] = p_.revolution_cap;
+    }
+    for (int r = 0; r < p_.alt_rows(); ++r) {
+      g_u[alt_row(r)] = p_.alt_h[std::size_t(r)] / p_.alt_scale[std::size_t(r)];
     }
     return true;
   }
@@ -282,6 +330,9 @@ class ConicNlp final : public Ipopt::TNLP {
       }
       g[p_.rows + Index(q)] = x[base] + kDelta - std::sqrt(norm2 + kDelta * kDelta);
       if (const int row = rev_cap_row(p_.revolution_index[std::size_t(j)]); row >= 0) g[row] += x[base];
+      for (int r = 0; r < p_.alt_rows(); ++r) {
+        for (int c = 0; c < p_.comps; ++c) g[alt_row(r)] += alt_[q](r, c) * x[base + 1 + c];
+      }
     }
     return true;
   }
@@ -308,6 +359,9 @@ class ConicNlp final : public Ipopt::TNLP {
       put(p_.rows + Index(q), base, 1.0);
       for (int c = 0; c < p_.comps; ++c) put(p_.rows + Index(q), base + 1 + c, values ? -x[base + 1 + c] / r : 0.0);
       if (const int row = rev_cap_row(p_.revolution_index[std::size_t(j)]); row >= 0) put(row, base, 1.0);
+      for (int ar = 0; ar < p_.alt_rows(); ++ar) {
+        for (int c = 0; c < p_.comps; ++c) put(alt_row(ar), base + 1 + c, alt_[q](ar, c));
+      }
     }
     return e == nele;
   }
@@ -354,6 +408,7 @@ class ConicNlp final : public Ipopt::TNLP {
   const Problem& p_;
   const std::vector<int>& points_;
   const std::vector<Eigen::VectorXd>& start_;
+  std::vector<Eigen::MatrixXd> alt_;  // per point: altitude rows × components (scaled)
   std::map<int, int> rev_row_;
 };
 
@@ -408,15 +463,34 @@ void purify(const Problem& p, FixedDirections& f) {
     return t;
   };
   auto rev_active = [&](int k) { return rcap < kIpoptInfinity && rev_total(k) >= rcap * (1.0 - 1e-10); };
+  // Altitude rows: coefficient of each impulse's magnitude (unscaled), active when within 1e-9 of the bound.
+  Eigen::MatrixXd galt(p.alt_rows(), count);
+  for (int r = 0; r < p.alt_rows(); ++r) {
+    for (int i = 0; i < count; ++i) {
+      galt(r, i) = p.alt_g[std::size_t(r)].segment(Eigen::Index(f.point[std::size_t(i)]) * p.comps, p.comps)
+                       .dot(f.u[std::size_t(i)]);
+    }
+  }
+  auto alt_slack = [&](int r) { return p.alt_h[std::size_t(r)] - galt.row(r).dot(f.mag); };
+  auto active_alts = [&]() {
+    std::vector<int> out;
+    for (int r = 0; r < p.alt_rows(); ++r) {
+      if (alt_slack(r) <= 1e-9 * std::max(1.0, std::abs(p.alt_h[std::size_t(r)]))) out.push_back(r);
+    }
+    return out;
+  };
 
   // Rows of the active-constraint matrix for a set of impulses, each row scaled to unit max.
-  auto active_matrix = [&](const std::vector<int>& set, const std::vector<int>& revs) {
-    Eigen::MatrixXd m(p.rows + int(revs.size()), int(set.size()));
+  auto active_matrix = [&](const std::vector<int>& set, const std::vector<int>& revs, const std::vector<int>& alts) {
+    Eigen::MatrixXd m(p.rows + int(revs.size() + alts.size()), int(set.size()));
     for (std::size_t c = 0; c < set.size(); ++c) {
       m.block(0, Eigen::Index(c), p.rows, 1) = f.d.col(set[c]);
       for (std::size_t k = 0; k < revs.size(); ++k) {
         m(p.rows + Eigen::Index(k), Eigen::Index(c)) =
             p.revolution_index[std::size_t(f.point[std::size_t(set[c])])] == revs[k] ? 1.0 : 0.0;
+      }
+      for (std::size_t k = 0; k < alts.size(); ++k) {
+        m(p.rows + Eigen::Index(revs.size() + k), Eigen::Index(c)) = galt(alts[k], set[c]);
       }
     }
     return m;
@@ -431,7 +505,8 @@ void purify(const Problem& p, FixedDirections& f) {
     for (int k = 0; k < p.revolution_caps; ++k) {
       if (rev_active(k)) revs.push_back(k);
     }
-    const std::size_t rows_m = std::size_t(p.rows) + revs.size();
+    const std::vector<int> alts = active_alts();
+    const std::size_t rows_m = std::size_t(p.rows) + revs.size() + alts.size();
     if (free.empty()) break;
     std::vector<int> sub = free;
     if (sub.size() > rows_m) {
@@ -439,7 +514,7 @@ void purify(const Problem& p, FixedDirections& f) {
                         [&](int a, int b) { return f.mag[a] < f.mag[b]; });
       sub.resize(rows_m + 1);
     }
-    Eigen::MatrixXd m = active_matrix(sub, revs);
+    Eigen::MatrixXd m = active_matrix(sub, revs, alts);
     for (Eigen::Index r = 0; r < m.rows(); ++r) {
       const double s = m.row(r).cwiseAbs().maxCoeff();
       if (s > 0.0) m.row(r) /= s;
@@ -465,6 +540,12 @@ void purify(const Problem& p, FixedDirections& f) {
           t = std::min(t, std::max(0.0, rcap - rev_total(k)) / v);
         }
       }
+    }
+    for (int r = 0; r < p.alt_rows(); ++r) {
+      if (std::find(alts.begin(), alts.end(), r) != alts.end()) continue;
+      double dz = 0.0;
+      for (std::size_t c = 0; c < sub.size(); ++c) dz += galt(r, sub[c]) * z[Eigen::Index(c)];
+      if (dz > 0.0) t = std::min(t, std::max(0.0, alt_slack(r)) / dz);
     }
     if (!std::isfinite(t)) break;
     for (std::size_t c = 0; c < sub.size(); ++c) {
@@ -493,7 +574,8 @@ void purify(const Problem& p, FixedDirections& f) {
   for (int k = 0; k < p.revolution_caps; ++k) {
     if (rev_active(k)) revs.push_back(k);
   }
-  const Eigen::MatrixXd m = active_matrix(free, revs);
+  const std::vector<int> alts = active_alts();
+  const Eigen::MatrixXd m = active_matrix(free, revs, alts);
   Eigen::VectorXd rhs(m.rows());
   rhs.head(p.rows) = rhs_eq;
   for (std::size_t k = 0; k < revs.size(); ++k) {
@@ -502,6 +584,13 @@ void purify(const Problem& p, FixedDirections& f) {
       if (at_cap(i) && p.revolution_index[std::size_t(f.point[std::size_t(i)])] == revs[k]) fixed += cap;
     }
     rhs[p.rows + Eigen::Index(k)] = rcap - fixed;
+  }
+  for (std::size_t k = 0; k < alts.size(); ++k) {
+    double fixed = 0.0;
+    for (int i = 0; i < count; ++i) {
+      if (at_cap(i)) fixed += galt(alts[k], i) * cap;
+    }
+    rhs[p.rows + Eigen::Index(revs.size() + k)] = p.alt_h[std::size_t(alts[k])] - fixed;
   }
   const Eigen::VectorXd y = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(m).solve(rhs);
   bool ok = y.allFinite();
@@ -646,6 +735,30 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   p.row_scale = p.columns.cwiseAbs().rowwise().maxCoeff().cwiseMax(1e-12);
   p.scaled = p.row_scale.cwiseInverse().asDiagonal() * p.columns;
   p.b_scaled = p.b.cwiseQuotient(p.row_scale);
+  p.kappa = model.kappa();
+  for (const auto& g : grid) p.psi.push_back(g.psi_rad);
+
+  // Altitude floor: samples from the grid's first point to rendezvous, their free drift d₁ and bound.
+  std::vector<double> sample_psi;
+  std::vector<double> sample_free;
+  double alt_bound = 0.0;  // n (h_ref − h_min), m/s
+  if (const auto& fl = options.altitude_floor) {
+    if (!std::isfinite(fl->min_altitude_m) || !std::isfinite(fl->reference_altitude_m) ||
+        !(std::isfinite(fl->mean_motion_rad_per_s) && fl->mean_motion_rad_per_s > 0.0)) {
+      throw std::invalid_argument("constrained optimum: altitude floor values must be finite, n positive");
+    }
+    if (fl->min_altitude_m >= fl->reference_altitude_m) {
+      throw std::invalid_argument("constrained optimum: the minimum altitude (" +
+                                  std::to_string(fl->min_altitude_m / 1e3) +
+                                  " km) must be below the reference orbit's altitude (" +
+                                  std::to_string(fl->reference_altitude_m / 1e3) + " km)");
+    }
+    alt_bound = fl->mean_motion_rad_per_s * (fl->reference_altitude_m - fl->min_altitude_m);
+    for (double psi_s = p.psi.front() - kAltitudeSampleStepRad; psi_s > 0.0; psi_s -= kAltitudeSampleStepRad) {
+      sample_psi.push_back(psi_s);
+      sample_free.push_back(model.free_drift_deviation(b, psi_s)[0]);
+    }
+  }
 
   // Column generation over (point, direction) pairs (module comment in optimum.hpp): start from a coarse
   // subset with the ± axis directions; after each restricted LP, price every grid point with the duals —
@@ -709,6 +822,25 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   constexpr int kMaxRounds = 300;
   constexpr std::size_t kColumnsPerRound = 48;
   constexpr std::size_t kPointsPerConicRound = 48;
+  constexpr int kMaxAltitudeRounds = 40;
+  constexpr std::size_t kAltitudeRowsPerRound = 16;
+  // Best direction (unnormalised) at point j for the duals y of the equations and λ of the altitude rows.
+  auto price = [&](int j, const Eigen::VectorXd& y, const Eigen::VectorXd& lam_alt) {
+    Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
+    for (int r = 0; r < p.alt_rows(); ++r) {
+      if (lam_alt[r] > 0.0) g -= lam_alt[r] * p.alt_coef(r, j);
+    }
+    return g;
+  };
+  FixedDirections f;
+  for (int alt_round = 0;; ++alt_round) {
+  opts->SetStringValue("mehrotra_algorithm", "yes");
+  opts->SetStringValue("jac_d_constant", "yes");
+  opts->SetStringValue("hessian_constant", "yes");
+  if (alt_round > 0 && app->Initialize() != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("Ipopt failed to initialise");
+  }
+  result.solved = false;
   Ipopt::SmartPtr<RestrictedLp> nlp;
   for (int round = 0; round < kMaxRounds; ++round) {
     nlp = new RestrictedLp(p, cols);
@@ -717,14 +849,16 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
       result.iterations += stats->IterationCount();
     }
-    result.rounds = round + 1;
+    ++result.rounds;
     if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) return result;
     // Duals (Ipopt: ∇f + ∇g λ − z = 0, so the price of the equality rows is y = −λ; inequality rows at their
     // upper bound carry λ ≥ 0).
     const Eigen::VectorXd y = -nlp->lambda_final.head(p.rows);
+    Eigen::VectorXd lam_alt(p.alt_rows());
+    for (int r = 0; r < p.alt_rows(); ++r) lam_alt[r] = nlp->lambda_final[nlp->alt_row(r)];
     std::vector<double> reduced(std::size_t(p.points), 0.0);
     for (int j = 0; j < p.points; ++j) {
-      const Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
+      const Eigen::VectorXd g = price(j, y, lam_alt);
       double threshold = 1.0;
       if (const int row = nlp->point_cap_row(j); row >= 0) threshold += std::max(0.0, nlp->lambda_final[row]);
       if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
@@ -736,7 +870,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     std::size_t added = 0;
     for (const auto& [rc, j] : candidates) {
       if (added >= kColumnsPerRound) break;
-      const Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
+      const Eigen::VectorXd g = price(j, y, lam_alt);
       if (add_column(j, g / g.norm())) ++added;
     }
     if (added == 0) {
@@ -750,9 +884,14 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   }
   const Eigen::VectorXd& x = nlp->x_final;
   const Index ncols = nlp->column_count();
-  if (x.tail(2 * p.rows).sum() > 1e-6 * std::max(1.0, p.b_scaled.norm())) {
+  if (x.segment(ncols, 2 * p.rows).sum() > 1e-6 * std::max(1.0, p.b_scaled.norm())) {
     result.solved = false;
     result.solver_status = "Infeasible_Caps";
+    return result;
+  }
+  if (p.alt_rows() > 0 && x.tail(p.alt_rows()).maxCoeff() > 1e-6 * std::max(1.0, alt_bound)) {
+    result.solved = false;
+    result.solver_status = "Infeasible_Altitude";
     return result;
   }
 
@@ -796,6 +935,8 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
       const Eigen::VectorXd& xc = conic->x_final;
       for (std::size_t q = 0; q < pts.size(); ++q) start[q] = xc.segment(Eigen::Index(q) * (1 + p.comps) + 1, p.comps);
       const Eigen::VectorXd y = -conic->lambda_final.head(p.rows);
+      Eigen::VectorXd lam_alt(p.alt_rows());
+      for (int r = 0; r < p.alt_rows(); ++r) lam_alt[r] = conic->lambda_final[conic->alt_row(r)];
       std::vector<char> in_support(std::size_t(p.points), 0);
       for (int j : pts) in_support[std::size_t(j)] = 1;
       std::vector<double> reduced(std::size_t(p.points), 0.0);
@@ -805,8 +946,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
         if (const int rev = p.revolution_index[std::size_t(j)]; rev >= 0) {
           if (const int row = conic->rev_cap_row(rev); row >= 0) threshold += std::max(0.0, conic->lambda_final[row]);
         }
-        reduced[std::size_t(j)] =
-            threshold - (p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y).norm();
+        reduced[std::size_t(j)] = threshold - price(j, y, lam_alt).norm();
       }
       auto candidates = most_negative_local_minima(reduced, kConicPriceTolerance);
       if (candidates.size() > kPointsPerConicRound) candidates.resize(kPointsPerConicRound);
@@ -833,8 +973,54 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
       }
     }
   }
-  FixedDirections f = fixed_directions(p, per_point);
+  f = fixed_directions(p, per_point);
   if (f.mag.size() > 0) purify(p, f);
+  if (!options.altitude_floor) break;
+  // Altitude check of the strategy at every sample: the local maxima of d₁ − n (h_ref − h_min) above 1 m of
+  // altitude become rows (cutting planes), the most violated first.
+  std::vector<double> excess(sample_psi.size());
+  for (std::size_t s = 0; s < sample_psi.size(); ++s) {
+    double d1 = sample_free[s];
+    for (std::size_t i = 0; i < f.point.size(); ++i) {
+      const double psi_j = p.psi[std::size_t(f.point[i])];
+      if (psi_j < sample_psi[s] || f.mag[Eigen::Index(i)] <= 0.0) continue;
+      const double th = (psi_j - sample_psi[s]) * (1.0 - p.kappa);
+      for (int c = 0; c < p.comps; ++c) {
+        const double v = f.mag[Eigen::Index(i)] * f.u[i][c];
+        const Axis a = p.axes[std::size_t(c)];
+        d1 -= a == Axis::tangential ? 2.0 * (1.0 - std::cos(th)) * v : a == Axis::radial ? std::sin(th) * v : 0.0;
+      }
+    }
+    excess[s] = d1 - alt_bound;
+  }
+  const double fl_n = options.altitude_floor->mean_motion_rad_per_s;
+  const double tol_excess = fl_n * 1.0;  // 1 m of altitude
+  std::vector<std::pair<double, int>> cuts;
+  for (std::size_t s = 0; s < excess.size(); ++s) {
+    if (!(excess[s] > tol_excess)) continue;
+    if ((s == 0 || excess[s] >= excess[s - 1]) && (s + 1 == excess.size() || excess[s] >= excess[s + 1])) {
+      cuts.push_back({-excess[s], int(s)});
+    }
+  }
+  double worst = -std::numeric_limits<double>::infinity();
+  for (double e : excess) worst = std::max(worst, e);
+  result.min_linear_altitude_m = options.altitude_floor->min_altitude_m - worst / fl_n;
+  if (cuts.empty()) break;
+  if (alt_round + 1 >= kMaxAltitudeRounds) {
+    result.solved = false;
+    result.solver_status = "Altitude_Round_Limit";
+    return result;
+  }
+  std::sort(cuts.begin(), cuts.end());
+  if (cuts.size() > kAltitudeRowsPerRound) cuts.resize(kAltitudeRowsPerRound);
+  const int rows_before = p.alt_rows();
+  for (const auto& [e, s] : cuts) {
+    if (std::find(p.alt_psi.begin(), p.alt_psi.end(), sample_psi[std::size_t(s)]) != p.alt_psi.end()) continue;
+    p.add_altitude_row(sample_psi[std::size_t(s)], alt_bound - sample_free[std::size_t(s)]);
+  }
+  result.altitude_rows = p.alt_rows();
+  if (p.alt_rows() == rows_before) break;  // violated rows already present: the solver's tolerance, reported
+  }  // altitude rounds
 
   Strategy s;
   std::map<int, double> rev_totals;
@@ -875,6 +1061,33 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     result.residual = EquationResidual{};
   }
   return result;
+}
+
+LinearAltitude linear_lowest_altitude(const LinearModel& model, const DeviationVector& b, const Strategy& strategy,
+                                      const AltitudeFloor& floor, double psi_from_rad, double step_rad) {
+  validate_strategy(strategy);
+  validate_psi(psi_from_rad, "altitude start");
+  if (!(std::isfinite(step_rad) && step_rad > 0.0) || !(floor.mean_motion_rad_per_s > 0.0)) {
+    throw std::invalid_argument("linear altitude: step and mean motion must be positive");
+  }
+  std::vector<double> samples;
+  for (double psi = psi_from_rad; psi > 0.0; psi -= step_rad) samples.push_back(psi);
+  samples.push_back(0.0);
+  for (const auto& m : strategy.maneuvers) {
+    if (m.psi_rad <= psi_from_rad) samples.push_back(m.psi_rad);
+  }
+  LinearAltitude out{std::numeric_limits<double>::infinity(), 0.0};
+  for (double psi : samples) {
+    double d1 = model.free_drift_deviation(b, psi)[0];
+    for (const auto& m : strategy.maneuvers) {
+      if (m.psi_rad < psi) continue;
+      const double dpsi = m.psi_rad - psi;
+      d1 -= m.t_mps * model.influence(Axis::tangential, dpsi)[0] + m.n_mps * model.influence(Axis::radial, dpsi)[0];
+    }
+    const double h = floor.reference_altitude_m - d1 / floor.mean_motion_rad_per_s;
+    if (h < out.min_altitude_m) out = {h, psi};
+  }
+  return out;
 }
 
 }  // namespace gnc::rendezvous

@@ -14,6 +14,18 @@
 // impulses and satisfies the equations to round-off. Pricing tolerances: 1e-7 of the unit price for the LP,
 // 1e-5 in the Euclidean phase (its smoothed cone makes the duals that much less sharp), i.e. F within about
 // 1e-5 · F of the grid optimum.
+//
+// Altitude floor (optional, AltitudeFloor): in the linear theory the chaser's radial offset from the
+// station's circular reference orbit at time-to-go ψ is −d₁(ψ)/n, with d₁ the first row of the deviation
+// d(ψ) = free_drift(B, ψ) − Σ_{ψ_j ≥ ψ} A(ψ_j − ψ) Δv_j (linear_model.hpp) — affine in the impulses. So
+//   h(ψ) = h_ref − d₁(ψ)/n ≥ h_min   ⇔   −Σ_{ψ_j ≥ ψ} A₁(ψ_j − ψ) Δv_j ≤ n (h_ref − h_min) − free₁(ψ),
+// A₁ = (2(1 − cos θ), sin θ, 0) for (T, N, W), θ = (ψ_j − ψ)(1 − κ): one linear inequality per sampled time.
+// Samples every kAltitudeSampleStepRad from the grid's first point to rendezvous (between samples d₁ is a
+// sum of sinusoids of period 2π/(1 − κ) and amplitude |E| ≤ ~500 m/s: the continuous minimum is at most
+// |E| (1 − cos(step/2)) ≈ 5e-6 |E| below the samples, < 3 m of altitude). The rows are generated lazily
+// (cutting planes): the problem is solved, the strategy's altitude evaluated at every sample, the local
+// minima below the floor added as rows (with their duals in the pricing of the column generation:
+// best direction A_jᵀ y − Σ_r λ_r g_rj), until no sample is below the floor by more than 1 m.
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +36,25 @@
 
 namespace gnc::rendezvous {
 
+// Sampling step of the altitude constraint (0.5°).
+inline constexpr double kAltitudeSampleStepRad = 0.5 * 3.14159265358979323846 / 180.0;
+
+struct AltitudeFloor {
+  double min_altitude_m = 200e3;      // h_min, above the Earth's equatorial radius
+  double reference_altitude_m = 0.0;  // h_ref: the station's circular reference orbit
+  double mean_motion_rad_per_s = 0.0; // n of that orbit
+};
+
+// Lowest chaser altitude of a strategy in the linear theory, sampled every step from ψ_from to rendezvous
+// (and at every impulse), with the time-to-go where it occurs.
+struct LinearAltitude {
+  double min_altitude_m = 0.0;
+  double psi_rad = 0.0;
+};
+LinearAltitude linear_lowest_altitude(const LinearModel& model, const DeviationVector& b, const Strategy& strategy,
+                                      const AltitudeFloor& floor, double psi_from_rad,
+                                      double step_rad = kAltitudeSampleStepRad);
+
 struct OptimumOptions {
   Components components{};                      // T only → LP
   std::optional<double> cap_per_burn_mps;       // c
@@ -31,6 +62,7 @@ struct OptimumOptions {
   double tolerance = 1e-9;                      // Ipopt tol
   int max_iterations = 1000;
   int print_level = 0;                          // Ipopt print_level (0: silent)
+  std::optional<AltitudeFloor> altitude_floor;  // lowest chaser altitude from the grid's first point on
   int initial_points = 150;  // points of the first restricted LP, evenly spread (≥ grid size: every point)
 };
 
@@ -39,6 +71,7 @@ struct OptimumResult {
   EquationResidual residual;
   // Ipopt's return status of the last problem ("Solve_Succeeded"), "Infeasible_Caps" (the artificial variables
   // stayed non-zero: the caps cannot be met on this grid), "Column_Generation_Round_Limit", or
+  // "Infeasible_Altitude" (no strategy on this grid keeps the floor), "Altitude_Round_Limit",
   // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept,
   // "Caps_Violated(<status>)" / "Equations_Not_Met(<status>)" when the final check fails (strategy emptied).
   std::string solver_status;
@@ -50,6 +83,8 @@ struct OptimumResult {
   double max_burn_mps = 0.0;
   double max_revolution_total_mps = 0.0;
   bool caps_respected = true;  // within 1e-6 relative of each cap
+  int altitude_rows = 0;       // altitude-floor rows generated
+  std::optional<double> min_linear_altitude_m;  // with a floor: the strategy's lowest linear altitude
 };
 
 // Throws std::invalid_argument for invalid inputs (empty grid, ψ < 0, non-positive caps, lateral components

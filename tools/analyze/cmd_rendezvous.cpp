@@ -26,6 +26,7 @@ struct RendezvousArgs {
   bool optimal = false;
   double cap_mps = 0.0;
   double cap_rev_mps = 0.0;
+  double min_alt_km = 0.0;
   std::string kappa;  // override: zero | j2 | fitted | number
   int alpha_sweep = 0;
   bool no_propagate = false;
@@ -59,6 +60,7 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
   o.optimal = a.optimal;
   if (sub.count("--cap-mps") > 0) o.cap_per_burn_mps = a.cap_mps;
   if (sub.count("--cap-rev-mps") > 0) o.cap_per_revolution_mps = a.cap_rev_mps;
+  if (sub.count("--min-alt-km") > 0) o.min_altitude_m = a.min_alt_km * 1e3;
   o.kappa = a.kappa;
   o.propagate = !a.no_propagate;
   try {
@@ -148,13 +150,16 @@ void add_rendezvous_command(CLI::App& app) {
   sub->add_flag("--optimal", args->optimal, "Constrained optimum over the case's dense grid (Ipopt)");
   add_number(sub, "--cap-mps", args->cap_mps, 1e-6, 1e5, "Cap on each burn for --optimal (m/s)");
   add_number(sub, "--cap-rev-mps", args->cap_rev_mps, 1e-6, 1e5, "Cap on each revolution's total for --optimal (m/s)");
+  add_number(sub, "--min-alt-km", args->min_alt_km, -1.0, 1e5,
+             "Lowest chaser altitude for --optimal (km; overrides the case's optimum.min_altitude_km, -1: none)");
   sub->add_option("--kappa", args->kappa, "J2 factor: zero, j2, fitted or a value (overrides the case)");
   sub->add_option("--alpha-sweep", args->alpha_sweep, "Also sweep alpha over N+1 values in [0, 1] (seed Figs 1-3)")
       ->check(CLI::Range(1, 1000));
   sub->add_flag("--no-propagate", args->no_propagate, "Skip the validation by propagation");
   sub->callback([args, sub] {
-    if ((sub->count("--cap-mps") > 0 || sub->count("--cap-rev-mps") > 0) && !args->optimal) {
-      throw InputError("--cap-mps and --cap-rev-mps need --optimal");
+    if ((sub->count("--cap-mps") > 0 || sub->count("--cap-rev-mps") > 0 || sub->count("--min-alt-km") > 0) &&
+        !args->optimal) {
+      throw InputError("--cap-mps, --cap-rev-mps and --min-alt-km need --optimal");
     }
     if (args->optimal && sub->count("--split") > 0) throw InputError("--split and --optimal are exclusive");
     run(*args, json_requested(*sub), *sub);

@@ -135,6 +135,9 @@ def main():
             os.unlink(t.name)
         search = analyze(a.analyze, src)
         opt = analyze(a.analyze, src, "--optimal")
+        opt_free = analyze(a.analyze, src, "--optimal", "--min-alt-km", "-1")
+        floor_km = opt["optimum"]["min_altitude_km"]
+        floor_txt = f"floor {floor_km:g} km" if floor_km is not None else "no altitude floor"
         k0, kf = zero["kappa"], fit["kappa"]
 
         md += [f"## {title}", "", f"`{os.path.relpath(src, ROOT)}`: {case.get('name', stem)}", "",
@@ -177,28 +180,37 @@ def main():
         rows = [["seed reference", f3(ref["total_dv_mps"]), f3(max(burn(r) for r in ref["rows"])), "", ""],
                 ["search over the case's windows (κ fitted)", f3(search["total_dv_mps"]), f3(search["max_burn_mps"]),
                  str(len(search["maneuvers"])), f"{search['_wall_s']:.2f}"],
-                ["optimum, uncapped (κ fitted)", f3(opt["total_dv_mps"]), f3(opt["max_burn_mps"]),
+                ["optimum, uncapped, no altitude floor (κ fitted)", f3(opt_free["total_dv_mps"]),
+                 f3(opt_free["max_burn_mps"]), str(len(opt_free["maneuvers"])), f"{opt_free['_wall_s']:.2f}"],
+                [f"optimum, uncapped, {floor_txt} (κ fitted)", f3(opt["total_dv_mps"]), f3(opt["max_burn_mps"]),
                  str(len(opt["maneuvers"])), f"{opt['_wall_s']:.2f}"]]
         for key, form, sz, sf in splits:
             seed_split = printed[key]
             cap = max(burn(r) for r in seed_split["rows"])
             capped = analyze(a.analyze, src, "--optimal", "--cap-mps", f"{cap:.6f}")
             rows.append([f"seed split ({table_name(key)})", f3(seed_split["total_dv_mps"]), f3(cap), "5", ""])
-            rows.append([f"optimum, cap {f3(cap)} m/s per burn (κ fitted)", f3(capped["total_dv_mps"]),
+            rows.append([f"optimum, cap {f3(cap)} m/s per burn, {floor_txt} (κ fitted)", f3(capped["total_dv_mps"]),
                          f3(capped["max_burn_mps"]), str(len(capped["maneuvers"])), f"{capped['_wall_s']:.2f}"])
             summary.append([title, table_name(key), f3(seed_split["total_dv_mps"]), f3(capped["total_dv_mps"]),
                             f3(capped["total_dv_mps"] - seed_split["total_dv_mps"])])
         md += ["### Constrained optimum against the seed's strategies", "",
                f"Optimum over the case's grid ({opt['optimum']['grid_points']} points, components "
-               f"{opt['optimum']['components']}), Ipopt; wall times of the whole CLI run.", "",
+               f"{opt['optimum']['components']}), Ipopt; wall times of the whole CLI run. The altitude floor "
+               f"(case option optimum.min_altitude_km, default 200 km) bounds the chaser's lowest altitude of the "
+               f"linear theory from the grid's first point on; the propagated lowest altitude is in the next table.",
+               "",
                table(["strategy", "F (m/s)", "largest burn (m/s)", "burns", "wall (s)"], rows), ""]
         # Validation by propagation of every strategy: the reference, the search, the split (κ fitted, first
         # form) and the optimum uncapped / capped at the last split's largest burn.
         runs = [(q["strategy"], q) for q in opt.get("propagations", []) if q["strategy"] != "optimal"]
         runs += [("split α = 0.5" + (f", form {sf['split']['form']}" if sf.get("split") else ""), q)
                  for _, _, _, sf in splits[:1] for q in sf.get("propagations", []) if q["strategy"] == "split"]
-        runs += [("optimum, uncapped", q) for q in opt.get("propagations", []) if q["strategy"] == "optimal"]
-        runs += [(f"optimum, cap {f3(cap)} m/s", q) for q in capped.get("propagations", []) if q["strategy"] == "optimal"]
+        runs += [("optimum, uncapped, no altitude floor", q) for q in opt_free.get("propagations", [])
+                 if q["strategy"] == "optimal"]
+        runs += [(f"optimum, uncapped, {floor_txt}", q) for q in opt.get("propagations", [])
+                 if q["strategy"] == "optimal"]
+        runs += [(f"optimum, cap {f3(cap)} m/s, {floor_txt}", q) for q in capped.get("propagations", [])
+                 if q["strategy"] == "optimal"]
         if runs:
             md += ["### Validation by propagation (two-body + J2, κ fitted)", "",
                    "From the initial relative state the linear free drift of B gives at each strategy's first burn. "
@@ -208,8 +220,9 @@ def main():
                    "body's own radial / transversal / normal velocity (the model's ΔV rows). The lowest chaser "
                    "altitude shows what the linear problem does not see: the chaser starts low, and strategies "
                    "that raise it late (the split's second half, an optimum whose first burns come revolutions "
-                   "later) fly lower, below 0 km not at all — such an optimum needs an altitude constraint or "
-                   "windows that keep the early burns.", "",
+                   "later) fly lower; without the altitude floor the optimum may dive below 0 km. With it the "
+                   "propagated lowest altitude stays within the linearisation error (≤ 25 km for these cases, "
+                   "tests/unit/rendezvous/optimum_altitude_test.cpp) of the floor.", "",
                    table(["strategy", "miss (km)", "relative speed inertial (m/s)", "relative speed local (m/s)",
                           "lowest chaser altitude (km)"],
                          [[name, f"{q['miss_distance_m'] / 1e3:.3f}", f3(q["relative_speed_mps"]),

@@ -8,6 +8,7 @@ gnc_unit_test(rendezvous_test
   bounds_test.cpp
   optimum_test.cpp
   optimum_caps_test.cpp
+  optimum_altitude_test.cpp
   propagate_test.cpp
   case_file_test.cpp)
 target_link_libraries(rendezvous_test PRIVATE gnc_rendezvous gnc_rendezvous_case nlohmann_json::nlohmann_json)

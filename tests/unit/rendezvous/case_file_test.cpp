@@ -35,7 +35,13 @@ TEST(rendezvous_CaseFile, SeedCasesLoad) {
     EXPECT_EQ(c.points.size(), 4u) << file;
     EXPECT_TRUE(c.reference && c.search && c.split && c.optimum) << file;
     EXPECT_EQ(c.kappa_mode, KappaMode::fitted);
+    ASSERT_TRUE(c.optimum->min_altitude_m.has_value()) << file;  // the default floor
+    EXPECT_EQ(*c.optimum->min_altitude_m, kDefaultMinAltitudeM);
   }
+  const auto no_floor = parse_case(
+      nlohmann::json::parse(R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "min_altitude_km": null}})"),
+      "inline");
+  EXPECT_FALSE(no_floor.optimum->min_altitude_m.has_value());
   const auto c3 = test::load_seed_case("atv_case3_noncoplanar.json");
   EXPECT_EQ(c3.mode, CaseMode::noncoplanar);
   EXPECT_TRUE(c3.points[0].components.lateral);
@@ -130,7 +136,16 @@ INSTANTIATE_TEST_SUITE_P(rendezvous_Cases, CaseFileErrors,
                   "optimum: give exactly one of"},
         Malformed{"optimum_cap",
                   R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "cap_per_burn_mps": 0}})",
-                  "optimum.cap_per_burn_mps"}),
+                  "optimum.cap_per_burn_mps"},
+        Malformed{"optimum_floor_negative",
+                  R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "min_altitude_km": -5}})",
+                  "optimum.min_altitude_km: must be at least 0 km"},
+        Malformed{"optimum_floor_above_orbit",
+                  R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "min_altitude_km": 470}})",
+                  "optimum.min_altitude_km: must be below the station's orbit altitude"},
+        Malformed{"optimum_floor_text",
+                  R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "min_altitude_km": "low"}})",
+                  "optimum.min_altitude_km"}),
     MalformedName);
 
 TEST(rendezvous_CaseFile, MissingFile) {

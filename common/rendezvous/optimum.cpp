@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -43,7 +45,8 @@ struct Problem {
   // the k components, zero for ψ_j < ψ_r (impulses after the sampled time).
   std::vector<double> psi;               // per point
   double kappa = 0.0;
-  std::vector<double> alt_psi;
+  std::vector<double> alt_psi;           // the sample's ψ, or the first ψ of an averaged window
+  std::vector<double> alt_psi_end;       // = alt_psi for a sample row; the window's last ψ for an averaged row
   std::vector<Eigen::VectorXd> alt_g;    // J k each, unscaled
   std::vector<double> alt_h;             // unscaled
   std::vector<double> alt_scale;         // max |coefficient| of the row
@@ -52,6 +55,14 @@ struct Problem {
   Eigen::VectorXd alt_coef(int r, int j) const {
     return alt_g[std::size_t(r)].segment(Eigen::Index(j) * comps, comps) / alt_scale[std::size_t(r)];
   }
+  void add_row(double psi_first, double psi_last, Eigen::VectorXd g, double rhs) {
+    alt_psi.push_back(psi_first);
+    alt_psi_end.push_back(psi_last);
+    alt_scale.push_back(std::max(1e-12, g.cwiseAbs().maxCoeff()));
+    alt_g.push_back(std::move(g));
+    alt_h.push_back(rhs);
+  }
+  // Row of one sample: Σ_{ψ_j ≥ ψ_s} −A₁(ψ_j − ψ_s) Δv_j ≤ rhs.
   void add_altitude_row(double psi_s, double rhs) {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(Eigen::Index(points) * comps);
     for (int j = 0; j < points && psi[std::size_t(j)] >= psi_s; ++j) {
@@ -62,10 +73,46 @@ struct Problem {
             a == Axis::tangential ? -2.0 * (1.0 - std::cos(th)) : a == Axis::radial ? -std::sin(th) : 0.0;
       }
     }
-    alt_psi.push_back(psi_s);
-    alt_scale.push_back(std::max(1e-12, g.cwiseAbs().maxCoeff()));
-    alt_g.push_back(std::move(g));
-    alt_h.push_back(rhs);
+    add_row(psi_s, psi_s, std::move(g), rhs);
+  }
+  // Mean of the sample rows of samples [first, last] (ψ decreasing with the index): a valid inequality (an
+  // average of valid ones) that holds the revolution's mean altitude above the floor — the secular part of the
+  // constraint (the along-track drift of a revolution is −3π times its mean radial offset), which the rows of
+  // single samples only reach after many rounds. Coefficients in closed form with sums of cos φ_s and sin φ_s
+  // (φ = ψ (1 − κ)): Σ_s 2(1 − cos(φ_j − φ_s)) = 2 N − 2 (cos φ_j Σ cos φ_s + sin φ_j Σ sin φ_s),
+  // Σ_s sin(φ_j − φ_s) = sin φ_j Σ cos φ_s − cos φ_j Σ sin φ_s, over the window's samples with ψ_s ≤ ψ_j.
+  void add_window_row(const std::vector<double>& sample_psi, std::size_t first, std::size_t last, double rhs) {
+    const double k1 = 1.0 - kappa;
+    std::vector<double> cum_cos(last - first + 2, 0.0);  // suffix sums from sample i to last
+    std::vector<double> cum_sin(last - first + 2, 0.0);
+    for (std::size_t i = last + 1; i-- > first;) {
+      cum_cos[i - first] = cum_cos[i - first + 1] + std::cos(sample_psi[i] * k1);
+      cum_sin[i - first] = cum_sin[i - first + 1] + std::sin(sample_psi[i] * k1);
+    }
+    const double count = double(last - first + 1);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(Eigen::Index(points) * comps);
+    for (int j = 0; j < points; ++j) {
+      const double pj = psi[std::size_t(j)];
+      if (pj < sample_psi[last]) break;  // grid by decreasing ψ: the remaining points come after the window
+      // First sample of the window at or after the impulse (ψ_s ≤ ψ_j).
+      const auto it = std::partition_point(sample_psi.begin() + std::ptrdiff_t(first),
+                                           sample_psi.begin() + std::ptrdiff_t(last + 1),
+                                           [&](double ps) { return ps > pj; });
+      const std::size_t i0 = std::size_t(it - sample_psi.begin());
+      const double n_in = double(last + 1 - i0);
+      const double sc = cum_cos[i0 - first];
+      const double ss = cum_sin[i0 - first];
+      const double cj = std::cos(pj * k1);
+      const double sj = std::sin(pj * k1);
+      for (int c = 0; c < comps; ++c) {
+        const Axis a = axes[std::size_t(c)];
+        const double sum = a == Axis::tangential ? -2.0 * (n_in - (cj * sc + sj * ss))
+                           : a == Axis::radial   ? -(sj * sc - cj * ss)
+                                                 : 0.0;
+        g[Eigen::Index(j) * comps + c] = sum / count;
+      }
+    }
+    add_row(sample_psi[first], sample_psi[last], std::move(g), rhs);
   }
 };
 
@@ -754,6 +801,21 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
                                   std::to_string(fl->reference_altitude_m / 1e3) + " km)");
     }
     alt_bound = fl->mean_motion_rad_per_s * (fl->reference_altitude_m - fl->min_altitude_m);
+    // At the grid's first point the position does not depend on the strategy (an impulse changes the velocity,
+    // not the position): the chaser's altitude there is h_ref − free₁(ψ₀)/n whatever the impulses. Below the
+    // floor, no strategy on this grid can hold it — reported at once, without any LP.
+    const double h_start = fl->reference_altitude_m -
+                           model.free_drift_deviation(b, p.psi.front())[0] / fl->mean_motion_rad_per_s;
+    if (h_start < fl->min_altitude_m - kAltitudeToleranceM) {
+      OptimumResult r;
+      r.grid_points = grid.size();
+      r.solver_status = "Infeasible_Altitude";
+      r.min_linear_altitude_m = h_start;
+      r.detail = "the chaser is at " + std::to_string(h_start / 1e3) + " km at the grid's first point (psi = " +
+                 std::to_string(p.psi.front()) + " rad), below the " + std::to_string(fl->min_altitude_m / 1e3) +
+                 " km floor whatever the impulses";
+      return r;
+    }
     for (double psi_s = p.psi.front() - kAltitudeSampleStepRad; psi_s > 0.0; psi_s -= kAltitudeSampleStepRad) {
       sample_psi.push_back(psi_s);
       sample_free.push_back(model.free_drift_deviation(b, psi_s)[0]);
@@ -822,8 +884,7 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   constexpr int kMaxRounds = 300;
   constexpr std::size_t kColumnsPerRound = 48;
   constexpr std::size_t kPointsPerConicRound = 48;
-  constexpr int kMaxAltitudeRounds = 40;
-  constexpr std::size_t kAltitudeRowsPerRound = 16;
+  constexpr int kMaxAltitudeRounds = 8;
   // Best direction (unnormalised) at point j for the duals y of the equations and λ of the altitude rows.
   auto price = [&](int j, const Eigen::VectorXd& y, const Eigen::VectorXd& lam_alt) {
     Eigen::VectorXd g = p.scaled.middleCols(Eigen::Index(j) * p.comps, p.comps).transpose() * y;
@@ -833,7 +894,9 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     return g;
   };
   FixedDirections f;
+  std::set<std::size_t> windows_added;  // first samples of the averaged rows
   for (int alt_round = 0;; ++alt_round) {
+  result.altitude_rounds = alt_round + 1;
   opts->SetStringValue("mehrotra_algorithm", "yes");
   opts->SetStringValue("jac_d_constant", "yes");
   opts->SetStringValue("hessian_constant", "yes");
@@ -885,14 +948,44 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   const Eigen::VectorXd& x = nlp->x_final;
   const Index ncols = nlp->column_count();
   if (x.segment(ncols, 2 * p.rows).sum() > 1e-6 * std::max(1.0, p.b_scaled.norm())) {
+    // The equations cannot be met. Without altitude rows (first round) that is the caps; with them, the caps
+    // were met in the first round, so it is the floor (with the caps, if any) that the equations cannot meet.
     result.solved = false;
-    result.solver_status = "Infeasible_Caps";
+    if (p.alt_rows() == 0) {
+      result.solver_status = "Infeasible_Caps";
+    } else {
+      result.solver_status = "Infeasible_Altitude";
+      const Eigen::VectorXd art = (x.segment(ncols, 2 * p.rows).reshaped(2, p.rows).row(0) -
+                                   x.segment(ncols, 2 * p.rows).reshaped(2, p.rows).row(1)).transpose();
+      result.detail = "no strategy on this grid" +
+                      std::string(p.burn_cap < kIpoptInfinity || p.revolution_cap < kIpoptInfinity ? " within the caps"
+                                                                                                     : "") +
+                      " holds the floor and meets the equations: with the floor, B is missed by " +
+                      std::to_string(art.cwiseProduct(p.row_scale).norm()) + " m/s (" +
+                      std::to_string(p.alt_rows()) + " altitude rows)";
+    }
     return result;
   }
-  if (p.alt_rows() > 0 && x.tail(p.alt_rows()).maxCoeff() > 1e-6 * std::max(1.0, alt_bound)) {
-    result.solved = false;
-    result.solver_status = "Infeasible_Altitude";
-    return result;
+  if (p.alt_rows() > 0) {
+    // The artificial variable of an altitude row is its shortfall (scaled): non-zero at the grid optimum means
+    // that no strategy on this grid, within the caps, holds the floor at that sample.
+    Eigen::Index worst_row = 0;
+    const double worst_art = x.tail(p.alt_rows()).maxCoeff(&worst_row);
+    if (worst_art > 1e-6 * std::max(1.0, alt_bound)) {
+      result.solved = false;
+      result.solver_status = "Infeasible_Altitude";
+      const double short_m = worst_art * p.alt_scale[std::size_t(worst_row)] / options.altitude_floor->mean_motion_rad_per_s;
+      const std::size_t wr = std::size_t(worst_row);
+      const bool window = p.alt_psi_end[wr] != p.alt_psi[wr];
+      result.detail =
+          "no strategy on this grid" +
+          std::string(p.burn_cap < kIpoptInfinity || p.revolution_cap < kIpoptInfinity ? " within the caps" : "") +
+          " holds the floor: " + std::to_string(short_m / 1e3) + " km short" +
+          (window ? " on average over the revolution psi = " + std::to_string(p.alt_psi[wr]) + " to " +
+                        std::to_string(p.alt_psi_end[wr]) + " rad"
+                  : " at psi = " + std::to_string(p.alt_psi[wr]) + " rad");
+      return result;
+    }
   }
 
   // One impulse per point (columns at a common point add), then purification with the directions fixed.
@@ -994,29 +1087,47 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
     excess[s] = d1 - alt_bound;
   }
   const double fl_n = options.altitude_floor->mean_motion_rad_per_s;
-  const double tol_excess = fl_n * 1.0;  // 1 m of altitude
-  std::vector<std::pair<double, int>> cuts;
+  const double tol_excess = fl_n * kAltitudeToleranceM;
+  // Every sample below the floor by more than the tolerance that is a local minimum of the altitude (one per
+  // dip: at most a few per revolution) becomes a row, all in one round: the dips of the next round are then
+  // the ones the new strategy creates elsewhere, so that a few rounds suffice.
+  std::vector<int> cuts;
+  double worst = -std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < excess.size(); ++s) {
+    worst = std::max(worst, excess[s]);
     if (!(excess[s] > tol_excess)) continue;
     if ((s == 0 || excess[s] >= excess[s - 1]) && (s + 1 == excess.size() || excess[s] >= excess[s + 1])) {
-      cuts.push_back({-excess[s], int(s)});
+      cuts.push_back(int(s));
     }
   }
-  double worst = -std::numeric_limits<double>::infinity();
-  for (double e : excess) worst = std::max(worst, e);
   result.min_linear_altitude_m = options.altitude_floor->min_altitude_m - worst / fl_n;
   if (cuts.empty()) break;
   if (alt_round + 1 >= kMaxAltitudeRounds) {
     result.solved = false;
     result.solver_status = "Altitude_Round_Limit";
+    result.detail = "the altitude rows did not converge in " + std::to_string(kMaxAltitudeRounds) +
+                    " rounds (lowest linear altitude " + std::to_string(*result.min_linear_altitude_m / 1e3) +
+                    " km after " + std::to_string(p.alt_rows()) + " rows)";
     return result;
   }
-  std::sort(cuts.begin(), cuts.end());
-  if (cuts.size() > kAltitudeRowsPerRound) cuts.resize(kAltitudeRowsPerRound);
   const int rows_before = p.alt_rows();
-  for (const auto& [e, s] : cuts) {
+  for (int s : cuts) {
     if (std::find(p.alt_psi.begin(), p.alt_psi.end(), sample_psi[std::size_t(s)]) != p.alt_psi.end()) continue;
     p.add_altitude_row(sample_psi[std::size_t(s)], alt_bound - sample_free[std::size_t(s)]);
+  }
+  // Revolutions (windows of 2π from the first sample) whose mean altitude is below the floor: their averaged
+  // row too (Problem::add_window_row), once per window.
+  const std::size_t per_window = std::size_t(std::lround(2.0 * std::numbers::pi / kAltitudeSampleStepRad));
+  for (std::size_t w0 = 0; w0 < excess.size(); w0 += per_window) {
+    const std::size_t w1 = std::min(excess.size(), w0 + per_window) - 1;
+    double mean_excess = 0.0;
+    for (std::size_t s = w0; s <= w1; ++s) mean_excess += excess[s];
+    mean_excess /= double(w1 - w0 + 1);
+    if (!(mean_excess > tol_excess) || windows_added.count(w0) > 0) continue;
+    windows_added.insert(w0);
+    double rhs = 0.0;
+    for (std::size_t s = w0; s <= w1; ++s) rhs += alt_bound - sample_free[s];
+    p.add_window_row(sample_psi, w0, w1, rhs / double(w1 - w0 + 1));
   }
   result.altitude_rows = p.alt_rows();
   if (p.alt_rows() == rows_before) break;  // violated rows already present: the solver's tolerance, reported

@@ -25,7 +25,12 @@
 // |E| (1 − cos(step/2)) ≈ 5e-6 |E| below the samples, < 3 m of altitude). The rows are generated lazily
 // (cutting planes): the problem is solved, the strategy's altitude evaluated at every sample, the local
 // minima below the floor added as rows (with their duals in the pricing of the column generation:
-// best direction A_jᵀ y − Σ_r λ_r g_rj), until no sample is below the floor by more than 1 m.
+// best direction A_jᵀ y − Σ_r λ_r g_rj), until no sample is below the floor by more than 1 m. Each round adds
+// every local minimum below the floor and, for every revolution whose mean altitude is below it, the average
+// of that revolution's sample rows (valid, and it carries the secular part: a revolution's along-track drift
+// is −3π times its mean radial offset), so that an infeasible floor shows in a few rounds as non-zero
+// artificial variables; at most 8 rounds ("Altitude_Round_Limit"). At the grid's first point the position
+// does not depend on the impulses: a floor above it is reported at once, without an LP.
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +43,8 @@ namespace gnc::rendezvous {
 
 // Sampling step of the altitude constraint (0.5°).
 inline constexpr double kAltitudeSampleStepRad = 0.5 * 3.14159265358979323846 / 180.0;
+// A sample is below the floor when it is below by more than this (m).
+inline constexpr double kAltitudeToleranceM = 1.0;
 
 struct AltitudeFloor {
   double min_altitude_m = 200e3;      // h_min, above the Earth's equatorial radius
@@ -71,10 +78,12 @@ struct OptimumResult {
   EquationResidual residual;
   // Ipopt's return status of the last problem ("Solve_Succeeded"), "Infeasible_Caps" (the artificial variables
   // stayed non-zero: the caps cannot be met on this grid), "Column_Generation_Round_Limit", or
-  // "Infeasible_Altitude" (no strategy on this grid keeps the floor), "Altitude_Round_Limit",
+  // "Infeasible_Altitude" (no strategy on this grid keeps the floor: above the chaser at the grid's first point,
+  // or the equations/floor rows cannot be met once the altitude rows are in; see detail), "Altitude_Round_Limit",
   // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept,
   // "Caps_Violated(<status>)" / "Equations_Not_Met(<status>)" when the final check fails (strategy emptied).
   std::string solver_status;
+  std::string detail;   // when not solved for the altitude floor: why, in words (where, by how much)
   bool solved = false;  // a strategy satisfying the equations within the caps was found; else it is empty
   int iterations = 0;                  // Ipopt iterations, all rounds
   int rounds = 0;                      // column-generation rounds (restricted LPs solved)
@@ -84,6 +93,7 @@ struct OptimumResult {
   double max_revolution_total_mps = 0.0;
   bool caps_respected = true;  // within 1e-6 relative of each cap
   int altitude_rows = 0;       // altitude-floor rows generated
+  int altitude_rounds = 0;     // restricted problems solved with a new set of altitude rows (≤ 8)
   std::optional<double> min_linear_altitude_m;  // with a floor: the strategy's lowest linear altitude
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "rendezvous/optimum.hpp"
 #include "rendezvous/propagate.hpp"
@@ -114,22 +115,59 @@ TEST(rendezvous_OptimumAltitude, Case2WithTheFloorStillBeatsTheSeed) {
   EXPECT_GE(r.strategy.total_dv_mps(), free.strategy.total_dv_mps() - kSlackMps);
 }
 
-TEST(rendezvous_OptimumAltitude, UnreachableFloorIsReportedAndBadFloorsThrow) {
+TEST(rendezvous_OptimumAltitude, UnreachableFloorIsReportedPromptly) {
   const auto s = setup("atv_case2_coplanar.json");
   OptimumOptions o = s.options;
-  // The chaser starts ~130 km below the station on average: 455 km cannot be held from the grid's start.
+  // 455 km, 5 km below the station: the along-track drift of a revolution is −3π times its mean radial offset,
+  // so holding the chaser within 5 km below the station catches up at most 1.5 · 5 km per radian of ψ, about
+  // 2 200 km over the grid's ψ₀ ≈ 295 rad, against the seed's initial phasing of 29.47° (≈ 3 500 km at
+  // 6 838 km): infeasible in the linear theory, though the chaser is above 455 km at the grid's first point.
+  const double psi0 = s.grid.front().psi_rad;
+  const double catch_up_m = 1.5 * 5e3 * psi0;
+  const double phasing_m = 29.472 * std::numbers::pi / 180.0 * s.c.orbit.semi_major_axis_m;
+  ASSERT_LT(catch_up_m, 0.75 * phasing_m);
   o.altitude_floor = floor_of(s.c, 455e3);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   EXPECT_FALSE(r.solved);
   EXPECT_TRUE(r.strategy.maneuvers.empty());
-  std::cout << "  floor 455 km: " << r.solver_status << "\n";
+  EXPECT_EQ(r.solver_status, "Infeasible_Altitude");
+  EXPECT_FALSE(r.detail.empty());
+  // Prompt: the revolution-averaged rows carry the secular constraint, a few rounds, not the round limit.
+  EXPECT_LE(r.altitude_rounds, 4);
+  std::cout << "  floor 455 km: " << r.solver_status << " after " << r.altitude_rounds << " altitude rounds, "
+            << r.altitude_rows << " rows: " << r.detail << "\n";
+}
+
+// At the grid's first point the chaser's position does not depend on the impulses: a floor above its altitude
+// there is reported at once (no LP), with that altitude — h_ref − d₁(ψ₀)/n of the free drift, recomputed here.
+TEST(rendezvous_OptimumAltitude, FloorAboveTheStartIsReportedWithoutSolving) {
+  const auto s = setup("atv_case3_noncoplanar.json");
+  const double psi0 = s.grid.front().psi_rad;
+  const AltitudeFloor probe = floor_of(s.c, 0.0);
+  const double h0 = probe.reference_altitude_m - s.model.free_drift_deviation(s.c.b, psi0)[0] / probe.mean_motion_rad_per_s;
+  OptimumOptions o = s.options;
+  o.altitude_floor = floor_of(s.c, h0 + 1e3);
+  const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.solver_status, "Infeasible_Altitude");
+  EXPECT_EQ(r.rounds, 0);
+  ASSERT_TRUE(r.min_linear_altitude_m.has_value());
+  EXPECT_NEAR(*r.min_linear_altitude_m, h0, 1.0);
+  // A floor below the start altitude goes to the LP (the seed cases' 200 km).
+  ASSERT_LT(kFloorM, h0);
+  o.altitude_floor = floor_of(s.c, kFloorM);
+  EXPECT_NE(constrained_optimum(s.model, s.grid, s.c.b, o).rounds, 0);
+}
+
+TEST(rendezvous_OptimumAltitude, BadFloorsThrow) {
+  const auto s = setup("atv_case2_coplanar.json");
+  OptimumOptions o = s.options;
   o.altitude_floor = floor_of(s.c, 460e3);  // at the reference orbit
   EXPECT_THROW(constrained_optimum(s.model, s.grid, s.c.b, o), std::invalid_argument);
   o.altitude_floor = floor_of(s.c, 200e3);
   o.altitude_floor->mean_motion_rad_per_s = 0.0;
   EXPECT_THROW(constrained_optimum(s.model, s.grid, s.c.b, o), std::invalid_argument);
 }
-
 
 }  // namespace
 }  // namespace gnc::rendezvous

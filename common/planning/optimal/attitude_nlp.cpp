@@ -64,8 +64,13 @@ Eigen::Matrix<double, 7, 7> point_hessian(const Transcription& tr, const double*
 }  // namespace
 
 AttitudeNlp::AttitudeNlp(const Transcription& tr, std::vector<SunlitWindow> windows, double threshold_rad,
-                         PrimalDual start, const std::atomic<bool>* cancel)
-    : tr_(tr), windows_(std::move(windows)), threshold_rad_(threshold_rad), start_(std::move(start)), cancel_(cancel) {
+                         PrimalDual start, const std::atomic<bool>* cancel, const std::atomic<bool>* stop)
+    : tr_(tr),
+      windows_(std::move(windows)),
+      threshold_rad_(threshold_rad),
+      start_(std::move(start)),
+      cancel_(cancel),
+      stop_(stop) {
   const PlanRequest& rq = tr.request();
   tilt_on_ = rq.envelope.max_nadir_tilt_deg < 180.0;
   cos_tilt_ = std::cos(math::deg_to_rad(rq.envelope.max_nadir_tilt_deg));
@@ -464,7 +469,8 @@ bool AttitudeNlp::intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number
                                         Number, Number, Number, Index, const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
   last_iter_ = iter;
-  return !(cancel_ != nullptr && cancel_->load(std::memory_order_relaxed));
+  return !(cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) &&
+         !(stop_ != nullptr && stop_->load(std::memory_order_relaxed));
 }
 
 }  // namespace gnc::planning::optimal

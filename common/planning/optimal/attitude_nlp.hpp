@@ -37,7 +37,7 @@ class AttitudeNlp : public Ipopt::TNLP {
  public:
   // `windows` only for TCOPM; `threshold_rad` is the right-hand side of every window row.
   AttitudeNlp(const Transcription& tr, std::vector<SunlitWindow> windows, double threshold_rad,
-              PrimalDual start, const std::atomic<bool>* cancel);
+              PrimalDual start, const std::atomic<bool>* cancel, const std::atomic<bool>* stop = nullptr);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -85,6 +85,7 @@ class AttitudeNlp : public Ipopt::TNLP {
   double threshold_rad_ = 0.0;
   PrimalDual start_;
   const std::atomic<bool>* cancel_ = nullptr;
+  const std::atomic<bool>* stop_ = nullptr;  // a second flag (e.g. the planner's "another chain already won")
   bool tilt_on_ = false;
   double cos_tilt_ = -1.0, rel_rate_max_sq_ = 0.0;
   std::vector<int> tilt_row_, rel_row_, sun_row_;

@@ -10,4 +10,11 @@ namespace gnc::planning::optimal {
 // True when the real dmumps_c was found behind the guard (call once before solving; cheap afterwards).
 bool mumps_guard_active();
 
+// Process-wide totals since start (profiling): calls, seconds inside MUMPS, seconds spent waiting for the guard.
+struct MumpsStats {
+  long long calls = 0;
+  double busy_s = 0.0, wait_s = 0.0;
+};
+MumpsStats mumps_stats();
+
 }  // namespace gnc::planning::optimal

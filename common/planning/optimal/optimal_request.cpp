@@ -69,6 +69,9 @@ void validate_request(const PlanRequest& r, const spacecraft::SpacecraftModel& m
     if (!std::isfinite(t.min_angle_deg) || t.min_angle_deg < 0.0 || !std::isfinite(t.margin_deg) || t.margin_deg < 0.0)
       reject("thermal threshold and margin must be finite and >= 0");
     if (t.continuation_steps < 1) reject("thermal continuation needs at least one step");
+    if (!(t.continuation_step_deg > 0.0) || !std::isfinite(t.continuation_step_deg))
+      reject("thermal continuation step must be a positive angle");
+    if (t.chains_per_direction < 1) reject("thermal continuation needs at least one chain per direction");
     // The sun cannot turn faster in the body than the envelope's rate plus the LVLH rate allow.
     const double max_rate = math::deg_to_rad(e.max_rate_rel_lvlh_deg_per_s) + ephemeris.orbit().mean_motion_rad_per_s();
     if (math::deg_to_rad(t.min_angle_deg + t.margin_deg) > max_rate * t.window_min * 60.0)

@@ -26,8 +26,15 @@ struct ThermalConstraint {
   double window_min = 20.0;
   double min_angle_deg = 33.4;       // = 1.67 deg/min × 20 min
   double margin_deg = 1.0;           // covers the transcription/interpolation error of the sun-rate integral
-  int continuation_steps = 4;        // threshold continuation from the OPM's worst window to the target
+  // Threshold continuation from the OPM's worst window to the target: steps of at most continuation_step_deg, at
+  // most continuation_steps of them (issue 5: a 0.3° deficit closed in 4 equal steps took 68 iterations, in one 30).
+  int continuation_steps = 4;
+  double continuation_step_deg = 20.0;
+  int chains_per_direction = 1;      // TCOPM chains start from this many distinct OPM optima of each direction
   bool warm_start_from_opm_duals = true;  // first continuation step from the OPM's primal + dual point
+  // Stop the other continuation chains once one ends within SolverSettings::agreement_fraction of the best OPM
+  // (the relaxed problem's optimum, a lower bound of every TCOPM).
+  bool stop_at_opm_bound = true;
 };
 
 // When the maneuver starts: the first orbit noon at or after `t_s` (DESIGN §8 default), or exactly `t_s`.

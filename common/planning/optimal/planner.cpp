@@ -69,7 +69,8 @@ void fill_start_reports(PlanResult& r, const OpmStage& st, double agreement, con
     r.start_reports.push_back({st.starts[i].name, s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg,
                                s.seconds,
                                s.converged ? std::make_shared<const OptimalPlan>(st.tr, s.outcome.solution.x, ephemeris)
-                                           : nullptr});
+                                           : nullptr,
+                               {}});
     r.starts_converged += s.converged ? 1 : 0;
   }
   if (st.best < st.solves.size()) {
@@ -123,63 +124,111 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   auto tc = std::make_shared<const Transcription>(request, model, ephemeris);
   const std::vector<SunlitWindow> windows = thermal_windows(*tc, ephemeris);
   const double target = thermal_target_rad(request);
+  // Chain candidates: per direction family the cheapest `chains_per_direction` OPM optima that differ (by more than
+  // agreement_fraction) from the ones already taken.
   std::vector<std::size_t> chain_from;
   for (const bool long_way : {false, true}) {
-    std::size_t b = opm.solves.size();
+    std::vector<std::size_t> fam;
     for (std::size_t i = 0; i < opm.solves.size(); ++i)
-      if (opm.solves[i].converged && opm.starts[i].long_way == long_way &&
-          (b == opm.solves.size() || opm.solves[i].outcome.objective_kg < opm.solves[b].outcome.objective_kg))
-        b = i;
-    if (b < opm.solves.size()) chain_from.push_back(b);
+      if (opm.solves[i].converged && opm.starts[i].long_way == long_way) fam.push_back(i);
+    std::stable_sort(fam.begin(), fam.end(), [&](std::size_t x, std::size_t y) {
+      return opm.solves[x].outcome.objective_kg < opm.solves[y].outcome.objective_kg;
+    });
+    std::vector<double> taken;
+    for (std::size_t i : fam) {
+      if (static_cast<int>(taken.size()) >= std::max(1, request.thermal.chains_per_direction)) break;
+      const double kg = opm.solves[i].outcome.objective_kg;
+      if (std::any_of(taken.begin(), taken.end(), [&](double t) {
+            return std::abs(kg - t) <= request.solver.agreement_fraction * std::max(t, 1e-9);
+          }))
+        continue;
+      taken.push_back(kg);
+      chain_from.push_back(i);
+    }
   }
   struct Chain {
+    std::size_t from = 0;
+    PrimalDual start;
+    double opm_min_angle = 0.0;
     NlpSolve last;
     int iterations = 0, solves = 0;
-    double opm_min_angle = 0.0;
     double seconds = 0.0;
+    std::vector<ContinuationStep> steps;
   };
   std::vector<Chain> chains(chain_from.size());
-  parallel_for(chains.size(), request.solver.threads, [&](std::size_t c) {
-    const auto t_chain = Clock::now();
+  for (std::size_t c = 0; c < chains.size(); ++c) {
     Chain& ch = chains[c];
-    const PrimalDual& opm_point = opm.solves[chain_from[c]].outcome.solution;
-    PrimalDual p;
-    p.x = lift_to_tcopm(*opm.tr, opm_point.x, *tc);
-    const AttitudeNlp probe(*tc, windows, target, p, nullptr);
-    ch.opm_min_angle = windows.empty() ? target : min_window_angle_rad(probe, windows, p.x.data());
+    ch.from = chain_from[c];
+    const PrimalDual& opm_point = opm.solves[ch.from].outcome.solution;
+    ch.start.x = lift_to_tcopm(*opm.tr, opm_point.x, *tc);
+    const AttitudeNlp probe(*tc, windows, target, ch.start, nullptr);
+    ch.opm_min_angle = windows.empty() ? target : min_window_angle_rad(probe, windows, ch.start.x.data());
     // The first step starts from the OPM's primal AND dual point (the OPM rows keep their multipliers, the sun
     // rows and windows start at 0), so Ipopt resumes near the OPM's central path instead of re-centring from
     // μ = 0.1 (issue 5: 101 of the 139 iterations of the β = 75° chain were that first step).
     if (request.thermal.warm_start_from_opm_duals) {
       const AttitudeNlp opm_probe(*opm.tr, {}, 0.0, opm_point, nullptr);
-      p = probe.lift_point(opm_probe, opm_point, p.x);
+      ch.start = probe.lift_point(opm_probe, opm_point, ch.start.x);
     }
-    const int K = request.thermal.continuation_steps;
+  }
+  // Likeliest winner first (it gets a thread first): the OPM whose worst window is closest to the threshold — the
+  // TCOPM has to buy the missing sun angle with propellant — then the cheaper OPM.
+  std::stable_sort(chains.begin(), chains.end(), [&](const Chain& x, const Chain& y) {
+    const double dx = std::max(0.0, target - x.opm_min_angle), dy = std::max(0.0, target - y.opm_min_angle);
+    if (std::abs(dx - dy) > 1e-9) return dx < dy;
+    return opm.solves[x.from].outcome.objective_kg < opm.solves[y.from].outcome.objective_kg;
+  });
+  // The best OPM is (as far as the starts tell) the optimum of the relaxed problem, so no TCOPM can cost less: once
+  // one chain ends within agreement_fraction of it, the chains still running are stopped (they could at most
+  // agree with it).
+  const double bound_kg = opm.solves[opm.best].outcome.objective_kg * (1.0 + request.solver.agreement_fraction);
+  std::atomic<bool> won{false};
+  const std::atomic<bool>* stop = request.thermal.stop_at_opm_bound ? &won : nullptr;
+  parallel_for(chains.size(), request.solver.threads, [&](std::size_t c) {
+    const auto t_chain = Clock::now();
+    Chain& ch = chains[c];
+    if (stop != nullptr && won.load()) {
+      ch.last.status = "Skipped_Another_Chain_Reached_The_OPM_Bound";
+      return;
+    }
+    // Threshold continuation from the OPM's worst window to the target, in steps of at most continuation_step_deg
+    // (at most continuation_steps of them): a small deficit is closed in one solve.
+    const double deficit = target - ch.opm_min_angle;
     std::vector<double> thresholds;
-    if (ch.opm_min_angle >= target) {
+    if (deficit <= 0.0) {
       thresholds.push_back(target);
     } else {
-      for (int i = 1; i <= K; ++i) thresholds.push_back(ch.opm_min_angle + (target - ch.opm_min_angle) * i / K);
+      const double step = math::deg_to_rad(std::max(1e-3, request.thermal.continuation_step_deg));
+      const int K = std::clamp(static_cast<int>(std::ceil(deficit / step - 1e-9)), 1,
+                               std::max(1, request.thermal.continuation_steps));
+      for (int i = 1; i <= K; ++i) thresholds.push_back(ch.opm_min_angle + deficit * i / K);
     }
+    PrimalDual p = ch.start;
     StartMode mode = request.thermal.warm_start_from_opm_duals ? StartMode::kPrimalDual : StartMode::kPrimal;
     for (double th : thresholds) {
-      ch.last = solve_nlp(*tc, windows, th, p, mode, request.solver, request.cancel);
+      ch.last = solve_nlp(*tc, windows, th, p, mode, request.solver, request.cancel, stop);
       ch.iterations += ch.last.outcome.iterations;
       ++ch.solves;
+      ch.steps.push_back({math::rad_to_deg(th), ch.last.status, ch.last.outcome.iterations,
+                          ch.last.outcome.objective_kg, ch.last.seconds});
       if (!ch.last.converged) break;
       p = ch.last.outcome.solution;
       mode = StartMode::kPrimalDual;
     }
+    if (ch.last.converged && ch.last.outcome.objective_kg <= bound_kg) won.store(true);
+    else if (!ch.last.converged && stop != nullptr && won.load() && !(request.cancel && request.cancel->load()))
+      ch.last.status = "Stopped_Another_Chain_Reached_The_OPM_Bound";
     ch.seconds = seconds_since(t_chain);
   });
   std::size_t best = chains.size();
   for (std::size_t c = 0; c < chains.size(); ++c) {
     const Chain& ch = chains[c];
-    r.start_reports.push_back({"tcopm-from-" + opm.starts[chain_from[c]].name, ch.last.converged, ch.last.status,
+    r.start_reports.push_back({"tcopm-from-" + opm.starts[ch.from].name, ch.last.converged, ch.last.status,
                                ch.iterations, ch.last.outcome.objective_kg, ch.seconds,
                                ch.last.converged
                                    ? std::make_shared<const OptimalPlan>(tc, ch.last.outcome.solution.x, ephemeris)
-                                   : nullptr});
+                                   : nullptr,
+                               ch.steps});
     if (ch.last.converged &&
         (best == chains.size() || ch.last.outcome.objective_kg < chains[best].last.outcome.objective_kg))
       best = c;
@@ -200,7 +249,7 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   r.status = ch.last.status;
   r.iterations = ch.iterations;
   r.propellant_kg = ch.last.outcome.objective_kg;
-  r.best_start = "tcopm-from-" + opm.starts[chain_from[best]].name;
+  r.best_start = "tcopm-from-" + opm.starts[chains[best].from].name;
   r.plan = std::make_shared<const OptimalPlan>(tc, ch.last.outcome.solution.x, ephemeris);
   r.warm_start = {Algorithm::kTcopm, request.segments, windows.size(), target, ch.last.outcome.solution};
   ts.opm_min_window_angle_deg = math::rad_to_deg(ch.opm_min_angle);
@@ -230,7 +279,7 @@ PlanResult replan(const PlanRequest& request, const spacecraft::SpacecraftModel&
   PlanResult r;
   r.algorithm = request.algorithm;
   r.starts = 1;
-  r.start_reports.push_back({"warm", s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg, s.seconds, {}});
+  r.start_reports.push_back({"warm", s.converged, s.status, s.outcome.iterations, s.outcome.objective_kg, s.seconds, {}, {}});
   r.converged = s.converged;
   r.status = s.status;
   r.iterations = s.outcome.iterations;
@@ -259,7 +308,7 @@ PlanResult solve_single_start(const PlanRequest& request, const spacecraft::Spac
   r.algorithm = Algorithm::kOpm;
   r.starts = 1;
   r.start_reports.push_back({starts[start_index].name, s.converged, s.status, s.outcome.iterations,
-                             s.outcome.objective_kg, s.seconds, {}});
+                             s.outcome.objective_kg, s.seconds, {}, {}});
   r.converged = s.converged;
   r.status = s.status;
   r.iterations = s.outcome.iterations;

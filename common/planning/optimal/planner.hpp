@@ -18,6 +18,15 @@
 
 namespace gnc::planning::optimal {
 
+// One solve of a TCOPM continuation chain.
+struct ContinuationStep {
+  double threshold_deg = 0.0;  // right-hand side of every window row in this solve
+  std::string status;
+  int iterations = 0;
+  double propellant_kg = 0.0;
+  double solve_time_s = 0.0;
+};
+
 struct StartReport {
   std::string name;
   bool converged = false;
@@ -26,6 +35,7 @@ struct StartReport {
   double propellant_kg = 0.0;
   double solve_time_s = 0.0;
   std::shared_ptr<const OptimalPlan> plan;  // this start's local optimum (null unless converged)
+  std::vector<ContinuationStep> steps;       // TCOPM chains: each continuation solve
 };
 
 // What a re-plan needs from a previous solve (opaque to callers).

@@ -31,10 +31,10 @@ const char* status_name(Ipopt::SolverReturn s) {
 
 NlpSolve solve_nlp(const Transcription& tr, const std::vector<SunlitWindow>& windows, double threshold_rad,
                    PrimalDual start, StartMode mode, const SolverSettings& settings,
-                   const std::atomic<bool>* cancel) {
+                   const std::atomic<bool>* cancel, const std::atomic<bool>* stop) {
   const auto t_begin = std::chrono::steady_clock::now();
   if (mode != StartMode::kPrimalDual) start.z_L.clear(), start.z_U.clear(), start.lambda.clear();
-  Ipopt::SmartPtr<AttitudeNlp> nlp = new AttitudeNlp(tr, windows, threshold_rad, std::move(start), cancel);
+  Ipopt::SmartPtr<AttitudeNlp> nlp = new AttitudeNlp(tr, windows, threshold_rad, std::move(start), cancel, stop);
   if (mode == StartMode::kPrimalDual && !(static_cast<int>(nlp->n_constraints()) > 0)) mode = StartMode::kPrimal;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();

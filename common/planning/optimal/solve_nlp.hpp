@@ -22,7 +22,7 @@ struct NlpSolve {
 
 NlpSolve solve_nlp(const Transcription& tr, const std::vector<SunlitWindow>& windows, double threshold_rad,
                    PrimalDual start, StartMode mode, const SolverSettings& settings,
-                   const std::atomic<bool>* cancel);
+                   const std::atomic<bool>* cancel, const std::atomic<bool>* stop = nullptr);
 
 const char* status_name(Ipopt::SolverReturn status);
 

@@ -2,16 +2,17 @@
 """Regenerate docs/planning.md and docs/planning/*.png: eigenaxis vs OPM vs TCOPM (python3 stdlib + gnuplot).
 
     python3 tools/docs/planning_report.py [--analyze build/bin/gnc-analyze] [--out docs/planning.md]
-                                          [--sweep-step 5] [--plot-beta 60] [--no-plots]
+                                          [--sweep-step 5] [--plot-beta -75] [--plot-start-min 25] [--no-plots]
 
 Every figure comes from `gnc-analyze ... --json` with the default model (deploy/config/iss.json):
   1. the comparison: `plan --algorithm eigenaxis|opm|tcopm` for +XVV -> -XVV and -XVV -> +XVV, 93 min from orbit
-     noon, at beta 0 and at the plot beta (propellant, ratio to eigenaxis, minimum sunlit 20-min average sun rate
+     noon at beta 0, and at the plot beta from --plot-start-min after orbit noon (default beta -75, +25 min: the
+     documented case where every OPM optimum fails the SSV rate test and the TCOPM passes it) (propellant, ratio to eigenaxis, minimum sunlit 20-min average sun rate
      and maximum 16.7-deg cone dwell of the closed-loop flight, solve time, iterations);
   2. the beta table: `plan --algorithm tcopm` at every beta from -75 to 75 (step --sweep-step), which solves the
      OPM first and reports both (TCOPM/OPM ratio, the OPM's worst window);
   3. the seed's Figs 9-10: `beta-sweep` (the beta-0 plans' LVLH attitude history re-flown under each beta);
-  4. plots in the spirit of the seed's Figs 6-8 from the `--trajectory-out` CSVs at the plot beta: yaw/pitch/roll
+  4. plots in the spirit of the seed's Figs 6-8 from the `--trajectory-out` CSVs of the plot case: yaw/pitch/roll
      vs time, body-frame sun rate, forward 20-min average with the 1.67 deg/min line, eclipse shaded.
 Run time on 2 shared cores: about 5-10 min (each plan is solved with all its starts; mesh checks are skipped).
 """
@@ -57,8 +58,10 @@ def analyze(binary, *args):
     return json.loads(p.stdout)
 
 
-def plan(binary, alg, frm, to, beta, csv=None):
-    args = ["plan", "--algorithm", alg, "--from", frm, "--to", to, "--duration-min", "93", "--start", "orbit-noon",
+def plan(binary, alg, frm, to, beta, csv=None, start_min=0.0):
+    """start_min: minutes after orbit noon (the synthetic-beta geometry has its orbit noon at t = 0, DESIGN §7)."""
+    start = "orbit-noon" if not start_min else "t=%g" % (start_min * 60.0)
+    args = ["plan", "--algorithm", alg, "--from", frm, "--to", to, "--duration-min", "93", "--start", start,
             "--beta-deg", str(beta), "--no-mesh-check"]
     if csv:
         args += ["--trajectory-out", csv]
@@ -159,8 +162,9 @@ def gnuplot(script):
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
 
-def plots(outdir, dats, beta, title):
+def plots(outdir, dats, beta, title, start_min=0.0):
     """dats: {alg: path}. One PNG each for attitude angles, sun rate and 20-min average."""
+    case = "beta %d deg, start %s" % (beta, "at orbit noon" if not start_min else "%g min after orbit noon" % start_min)
     ecl = ("'%s' using 1:($7*100) with filledcurves x1 fs solid 0.5 noborder lc rgb '#c8c8c8' title 'eclipse'"
            % dats["opm"])
     files = []
@@ -170,20 +174,20 @@ def plots(outdir, dats, beta, title):
         col = {"yaw": 2, "pitch": 3, "roll": 4}[angle]
         png = os.path.join(outdir, "%s_beta%d_%s.png" % (title, beta, angle))
         s = common + "set output '%s'\nset ylabel '%s (deg, LVLH 3-2-1)'\n" % (png, angle)
-        s += "set title '%s angle, beta %d deg (seed Fig. 6-7 style)'\nset yrange [*:*]\n" % (angle, beta)
+        s += "set title '%s angle, %s (seed Fig. 6-7 style)'\nset yrange [*:*]\n" % (angle, case)
         s += "plot " + ", ".join("'%s' using 1:%d with lines lw %d title '%s'" % (dats[a], col, 4 - i, a)
                                  for i, a in enumerate(ALGS)) + "\n"
         gnuplot(s)
         files.append(png)
     png = os.path.join(outdir, "%s_beta%d_sun_rate.png" % (title, beta))
     s = common + "set output '%s'\nset ylabel 'body-frame sun rate (deg/min)'\nset yrange [0:12]\n" % png
-    s += "set title 'sun rate in the body frame, beta %d deg (eclipse shaded)'\n" % beta
+    s += "set title 'sun rate in the body frame, %s (eclipse shaded)'\n" % case
     s += "plot " + ecl + ", " + ", ".join("'%s' using 1:5 with lines lw 1.5 title '%s'" % (dats[a], a) for a in ALGS) + "\n"
     gnuplot(s)
     files.append(png)
     png = os.path.join(outdir, "%s_beta%d_avg20.png" % (title, beta))
     s = common + "set output '%s'\nset ylabel 'forward 20-min average sun rate (deg/min)'\nset yrange [0:8]\n" % png
-    s += "set title 'forward 20-min average (fully sunlit windows only), beta %d deg; SSV below 1.67 deg/min'\n" % beta
+    s += "set title 'forward 20-min average (fully sunlit windows only), %s; SSV below 1.67 deg/min'\n" % case
     s += ("plot " + ecl + ", 1.67 with lines dt 2 lw 2 lc rgb 'red' title '1.67 deg/min', " +
           ", ".join("'%s' using 1:6 with lines lw 2 title '%s'" % (dats[a], a) for a in ALGS) + "\n")
     gnuplot(s)
@@ -205,7 +209,9 @@ def main():
     ap.add_argument("--analyze", default=os.path.join(ROOT, "build", "bin", "gnc-analyze"))
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "planning.md"))
     ap.add_argument("--sweep-step", type=float, default=5.0)
-    ap.add_argument("--plot-beta", type=int, default=60)
+    ap.add_argument("--plot-beta", type=int, default=-75)
+    ap.add_argument("--plot-start-min", type=float, default=25.0,
+                    help="start of the plot case, minutes after orbit noon (beta 0 always starts at noon)")
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--cache", help="directory to keep gnc-analyze answers in and reuse them (re-runs after edits)")
     a = ap.parse_args()
@@ -223,11 +229,12 @@ def main():
 
     sys.stderr.write("comparison runs\n")
     comparison = {}
-    for beta in sorted({0, a.plot_beta}):
+    cases = [(0, 0.0)] + ([(a.plot_beta, a.plot_start_min)] if (a.plot_beta, a.plot_start_min) != (0, 0.0) else [])
+    for beta, start_min in cases:
         for frm, to in DIRECTIONS:
             for alg in ALGS:
                 csv = os.path.join(tmp, "%s_%s_%s_%d.csv" % (alg, frm[0], to[0], beta))
-                comparison[(beta, frm, to, alg)] = (plan(a.analyze, alg, frm, to, beta, csv), csv)
+                comparison[(beta, frm, to, alg)] = (plan(a.analyze, alg, frm, to, beta, csv, start_min), csv)
 
     sys.stderr.write("beta table (TCOPM with its OPM at every beta)\n")
     betas = []
@@ -263,7 +270,7 @@ def main():
                 write_dat(dat, read_trajectory(csv))
                 dats[alg] = dat
             title = "pxvv_to_mxvv" if frm == "+XVV" else "mxvv_to_pxvv"
-            pngs += plots(outdir, dats, a.plot_beta, title)
+            pngs += plots(outdir, dats, a.plot_beta, title, a.plot_start_min)
         # beta table plot
         dat = os.path.join(tmp, "beta_table.dat")
         with open(dat, "w") as f:
@@ -309,8 +316,15 @@ def main():
     if CACHE:
         L.append("(This run reused gnc-analyze answers from `--cache`; solve times are those of the runs that made them, "
                  "on 2 cores shared with other builds at load 5-9.)\n")
-    for beta in sorted({0, a.plot_beta}):
-        L.append("\n## Comparison at beta = %d deg\n" % beta)
+    for beta, start_min in cases:
+        L.append("\n## Comparison at beta = %d deg, start %s\n" % (
+            beta, "at orbit noon" if not start_min else "%g min after orbit noon" % start_min))
+        if start_min:
+            L.append("The plot case. At |beta| > beta* = 69.9 deg the whole orbit is sunlit, so no eclipse can hide a slow "
+                     "sun (in an LVLH hold it moves at n cos(beta), about 1.0 deg/min at 75 deg); from orbit noon one of "
+                     "the two mirror OPM paths still meets 1.67 deg/min, %g min later neither does (the test "
+                     "`Tcopm.EveryOpmOptimumFailsTheRateTestWhereTheTcopmPassesWithEveryWindowMet` checks every OPM "
+                     "optimum), and the TCOPM passes.\n" % start_min)
         L.append("| maneuver | algorithm | propellant kg | ratio to eigenaxis | flown kg | min sunlit 20-min avg deg/min | "
                  "rate SSV | max cone dwell min | dwell SSV | solve s | iterations |")
         L.append("|---|---|---|---|---|---|---|---|---|---|---|")
@@ -391,7 +405,8 @@ def main():
     L.append("\nRate SSV in %d/%d runs, dwell SSV in %d/%d runs.\n" % (mc["rate_ssv_runs"], mc["runs"],
                                                                       mc["dwell_ssv_runs"], mc["runs"]))
     if pngs:
-        L.append("\n## Plots (beta = %d deg)\n" % a.plot_beta)
+        L.append("\n## Plots (beta = %d deg, start %g min after orbit noon: the thermal constraint is active)\n"
+                 % (a.plot_beta, a.plot_start_min))
         for p in pngs:
             L.append("![%s](planning/%s)\n" % (os.path.basename(p)[:-4], os.path.basename(p)))
     with open(a.out, "w") as f:

@@ -124,8 +124,8 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
   auto tc = std::make_shared<const Transcription>(request, model, ephemeris);
   const std::vector<SunlitWindow> windows = thermal_windows(*tc, ephemeris);
   const double target = thermal_target_rad(request);
-  // Chain candidates: per direction family the cheapest `chains_per_direction` OPM optima that differ (by more than
-  // agreement_fraction) from the ones already taken.
+  // Chain candidates: per direction family the cheapest `chains_per_direction` OPM optima (optima of equal cost can
+  // still differ in how they move the sun).
   std::vector<std::size_t> chain_from;
   for (const bool long_way : {false, true}) {
     std::vector<std::size_t> fam;
@@ -134,17 +134,8 @@ PlanResult plan(const PlanRequest& request, const spacecraft::SpacecraftModel& m
     std::stable_sort(fam.begin(), fam.end(), [&](std::size_t x, std::size_t y) {
       return opm.solves[x].outcome.objective_kg < opm.solves[y].outcome.objective_kg;
     });
-    std::vector<double> taken;
-    for (std::size_t i : fam) {
-      if (static_cast<int>(taken.size()) >= std::max(1, request.thermal.chains_per_direction)) break;
-      const double kg = opm.solves[i].outcome.objective_kg;
-      if (std::any_of(taken.begin(), taken.end(), [&](double t) {
-            return std::abs(kg - t) <= request.solver.agreement_fraction * std::max(t, 1e-9);
-          }))
-        continue;
-      taken.push_back(kg);
-      chain_from.push_back(i);
-    }
+    fam.resize(std::min(fam.size(), static_cast<std::size_t>(std::max(1, request.thermal.chains_per_direction))));
+    chain_from.insert(chain_from.end(), fam.begin(), fam.end());
   }
   struct Chain {
     std::size_t from = 0;

@@ -4,9 +4,12 @@
 // OPM: solved from every standard start (eigenaxis both ways round + perturbed guesses) in parallel threads;
 // the cheapest converged solution is kept, and the result says how many starts reached it (within
 // SolverSettings::agreement_fraction).
-// TCOPM: the OPM first; then, from the best OPM solution of each direction (the mirror paths), the thermal
-// windows are tightened by continuation from the OPM's worst window to 33.4° + margin, each step warm-started
-// (primal + dual) from the previous; the cheapest converged end of a chain is kept.
+// TCOPM: the OPM first; then, from the best OPM solution of each direction (the mirror paths; more with
+// ThermalConstraint::chains_per_direction), the thermal windows are tightened by continuation from that OPM's worst
+// window to 33.4° + margin in steps of at most continuation_step_deg, each step warm-started (primal + dual) from the
+// previous. Chains run in parallel, the one whose OPM misses the threshold by least first; once a chain ends within
+// agreement_fraction of the best OPM (no TCOPM can be cheaper) the others are stopped. The cheapest converged end
+// of a chain is kept.
 // replan(): one solve warm-started (primal + dual) from a previous result of the same shape (algorithm,
 // segments, windows), e.g. after the start attitude or time moved a little.
 #include <memory>

@@ -29,10 +29,11 @@ import uuid
 
 # One DDS domain per case, so that cases can run in parallel with each other and with other tests.
 DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44, "opm": 55,
-           "optimal_reject_abort": 56}
+           "optimal_reject_abort": 56, "tcopm": 57}
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
-WATCHDOG_OVERRIDE_S = {"opm": 420}   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
+WATCHDOG_OVERRIDE_S = {"opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
+                       "tcopm": 870}  # 118 min of sim time to the start, 93 min of flight: ctest TIMEOUT 900
 EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
 ATTEMPTS = 3
@@ -171,6 +172,23 @@ class Case:
             if svc["name"] == "attitude-planner":
                 svc["args"] = list(svc.get("args", [])) + list(args)
         path = os.path.join(self.tmp, "graph.json")
+        with open(path, "w") as f:
+            json.dump(graph, f)
+        return path
+
+    def graph_with_ephemeris_beta(self, beta_deg):
+        """A copy of default.json in the temp dir whose ephemeris builds the synthetic geometry at beta_deg."""
+        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
+            graph = json.load(f)
+        for svc in graph["services"]:
+            if svc["name"] == "ephemeris":
+                a = list(svc.get("args", []))
+                if "--beta-deg" in a:
+                    a[a.index("--beta-deg") + 1] = str(beta_deg)
+                else:
+                    a += ["--beta-deg", str(beta_deg)]
+                svc["args"] = a
+        path = os.path.join(self.tmp, "graph_beta.json")
         with open(path, "w") as f:
             json.dump(graph, f)
         return path
@@ -901,8 +919,86 @@ def case_optimal_reject_abort(c):
     c.stop_graph()
 
 
+def case_tcopm(c):
+    """(g) TCOPM +XVV -> -XVV in 93 min at beta = -75 deg, starting one orbit + 25 min after the orbit noon at t = 0,
+    lockstep: the documented case of issue 5 where every OPM optimum fails the SSV rate test
+    (Tcopm.EveryOpmOptimumFailsTheRateTestWhereTheTcopmPassesWithEveryWindowMet asserts that on the library).
+
+    Why this geometry: |beta| = 75 deg > beta* = 69.9 deg, so the whole orbit is sunlit and every 20-min window of the
+    maneuver is constrained; in an LVLH hold the sun moves in the body at n cos(beta) = 3.87 x 0.259 = 1.0 deg/min,
+    below the 1.67 deg/min limit, so only a maneuver that keeps the sun moving can pass. The hold before the start
+    raises rate alarms of its own (the monitor attributes them to the hold's context and resets its windows when the
+    maneuver starts, DESIGN §6): only alarms of the maneuver count. Asserted:
+    - the TCOPM is planned (PLAN_READY), its plan published before EXECUTING with a predicted rate verdict of pass
+      (the planner's closed-loop screening: min sunlit 20-min average >= 1.67 deg/min) and flies to COMPLETED at the
+      plan's end;
+    - no actual rate alarm of the maneuver is raised between EXECUTING and COMPLETED, and every 20-min window the
+      monitor completes inside the maneuver averages >= 1.67 deg/min (the threshold itself: the plan keeps 34.4 deg
+      per window, a 1-deg margin over 33.4, for the closed loop's tracking error of <= 0.1-0.2 deg);
+    - final attitude within 0.5 deg of -XVV (the screening's closed-loop end limit, the issue 5 re-integration limit);
+    - no liveliness lost."""
+    o = c.orbit
+    w = c.watch()
+    c.start_graph(graph=c.graph_with_ephemeris_beta(-75))
+    w.wait_sim_time(5.0, 60)
+    start_t = round(o.period_s + 25 * 60.0)
+    cmd = c.new_id("tcopm")
+    args = ["maneuver", "--to", "-XVV", "--algorithm", "tcopm", "--duration-min", "93", "--start", f"t={start_t}"]
+    rc, out = c.command(w, args, cmd, timeout_s=60)
+    check(rc == 0, f"tcopm maneuver exited {rc}, expected 0 (accepted)")
+    planning = w.wait_ack(cmd, "PLANNING", 30)
+    ready = w.wait(f"PLAN_READY or REJECTED of {cmd}", lambda ev: next(
+        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
+         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 400)
+    check(ready["state"] == "PLAN_READY", f"the TCOPM was rejected: {ready['reason']}")
+    log(f"TCOPM: PLANNING t={planning['t_s']} -> PLAN_READY t={ready['t_s']} (start t={start_t}): {ready['reason']}")
+    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
+                                               None), 20)
+    check(plan["algorithm"] == "tcopm", f"plan algorithm {plan['algorithm']}")
+    check(abs(plan["start_t_s"] - start_t) < 1e-6, f"plan starts at t={plan['start_t_s']}, asked t={start_t}")
+    check(abs(plan["duration_s"] - 93 * 60) < 1e-6, f"plan duration {plan['duration_s']} s, expected 5580")
+    check(not plan["rate_ssv"] and plan["min_sunlit_avg_rate_deg_per_min"] >= 1.67,
+          f"the TCOPM plan's predicted rate verdict is not a pass: {plan['screening']}")
+    log(f"plan: predicted (closed loop) {plan['predicted_propellant_kg']:.3f} kg, eigenaxis "
+        f"{plan['eigenaxis_propellant_kg']:.3f} kg, predicted min sunlit avg {plan['min_sunlit_avg_rate_deg_per_min']:.3f}"
+        f" deg/min; {plan['screening']}")
+    done = w.wait_ack(cmd, "COMPLETED", 780)
+    ev = w.events()
+    i_plan = next(i for i, e in enumerate(ev) if e.get("event") == "plan" and e["plan_id"] == cmd)
+    i_exec = ack_index(ev, cmd, "EXECUTING")
+    check(i_exec is not None and i_plan < i_exec, "the plan was not published before EXECUTING")
+    check_lifecycle(w.acks(cmd), cmd)
+    start, end_t = plan["start_t_s"], plan["start_t_s"] + plan["duration_s"]
+    check(abs(done["t_s"] - end_t) <= 5, f"COMPLETED at t={done['t_s']} s, the plan ends at {end_t}")
+    rate_alarms = [a for a in w.events("alarm") if not a["predicted"] and a["kind"] == "rate"
+                   and a["state"] == "RAISED" and a["maneuver_id"] == cmd and a["raised_t_s"] <= done["t_s"]]
+    check(not rate_alarms, f"actual rate alarms raised during the TCOPM: {rate_alarms}")
+    windows = [s for s in w.events("thermal") if s["maneuver_id"] == cmd and s["window_defined"]
+               and s["t_s"] <= done["t_s"]]
+    check(windows, "the monitor completed no 20-min window during the TCOPM")
+    worst = min(windows, key=lambda s: s["window_avg_rate_deg_per_min"])
+    log(f"flown: {len(windows)} completed sunlit windows, worst average {worst['window_avg_rate_deg_per_min']:.3f} "
+        f"deg/min (window from t={worst['t_s'] - 1200:.0f} s)")
+    check(worst["window_avg_rate_deg_per_min"] >= 1.67,
+          f"a flown 20-min window averages {worst['window_avg_rate_deg_per_min']:.3f} deg/min < 1.67")
+    flagged = [s for s in w.events("thermal") if s["maneuver_id"] == cmd and s["rate_ssv"] and s["t_s"] <= done["t_s"]]
+    check(not flagged, f"thermal status flags a rate SSV during the TCOPM: {flagged[:3]}")
+    end = w.wait("attitude after the end", lambda ev: next(
+        (e for e in ev if e.get("event") == "attitude" and e["t_s"] >= end_t), None), 30)
+    err = angle_deg(quat_from_ypr(end["yaw_deg"], end["pitch_deg"], end["roll_deg"]), quat_from_ypr(180, 0, 0))
+    before = attitude_at_or_before(w, start)
+    used = end["propellant_kg"] - before["propellant_kg"] if before else float("nan")
+    log(f"flown: final attitude {err:.3f} deg from -XVV; propellant {used:.3f} kg (predicted "
+        f"{plan['predicted_propellant_kg']:.3f} kg)")
+    check(err <= 0.5, f"final attitude {err:.3f} deg from -XVV (limit 0.5)")
+    lost = [e for e in w.events("liveliness") if not e["alive"]]
+    check(not lost, f"liveliness lost during the TCOPM: {lost}")
+    c.stop_graph()
+
+
 CASES = {"eigenaxis": case_eigenaxis, "frozen_sun_alarm": case_frozen_sun_alarm, "malformed": case_malformed,
-         "thermal_restart": case_thermal_restart, "opm": case_opm, "optimal_reject_abort": case_optimal_reject_abort}
+         "thermal_restart": case_thermal_restart, "opm": case_opm, "optimal_reject_abort": case_optimal_reject_abort,
+         "tcopm": case_tcopm}
 
 
 def main():

@@ -46,8 +46,10 @@ void BM_Tcopm(benchmark::State& state) {
   state.counters["propellant_kg"] = r.propellant_kg;
   state.counters["opm_kg"] = r.thermal ? r.thermal->opm_propellant_kg : 0.0;
   state.counters["iterations"] = r.iterations;
+  state.counters["ratio_to_opm"] = r.thermal && r.thermal->opm_propellant_kg > 0 ? r.propellant_kg / r.thermal->opm_propellant_kg : 0.0;
+  state.counters["continuation_solves"] = r.thermal ? r.thermal->continuation_solves : 0;
 }
-BENCHMARK(BM_Tcopm)->Arg(0)->Arg(75)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Tcopm)->Arg(0)->Arg(-75)->Arg(75)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 void BM_WarmReplan(benchmark::State& state) {
   const Setup s;

@@ -42,6 +42,10 @@ TEST(Tcopm, EveryOpmOptimumFailsTheRateTestWhereTheTcopmPassesWithEveryWindowMet
   ASSERT_TRUE(tc.converged) << tc.status;
   ASSERT_TRUE(tc.plan && tc.thermal);
   const optimal::OptimalPlan& plan = *tc.plan;
+  // The TCOPM's feasible set is the OPM's with the window rows added, so it cannot be cheaper than the best OPM (the
+  // planner stops its other continuation chains once one reaches that bound): a cheaper TCOPM would mean the OPM
+  // starts missed a better optimum. Both are solved to Ipopt tol 1e-7 on a ~1 kg objective: 1e-4 relative is slack.
+  EXPECT_GE(tc.propellant_kg, opm.propellant_kg * (1.0 - 1e-4));
 
   // Every fully sunlit window's constraint holds on the plan's own S interpolant (to Ipopt's tolerance).
   const std::vector<optimal::SunlitWindow> windows = optimal::thermal_windows(plan.transcription(), eph);

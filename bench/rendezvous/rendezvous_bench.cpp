@@ -30,14 +30,18 @@ void BM_SearchSeedCase(benchmark::State& state, const std::string& file) {
   state.counters["F_mps"] = f;
 }
 
-// Constrained optimum over the 72 h before rendezvous at a 1° grid (≈ 16 600 points), optionally capped.
-void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double cap_mps) {
+// Constrained optimum over the 72 h before rendezvous at a 1° grid (≈ 16 600 points), optionally capped and with
+// an altitude floor (km above the equatorial radius; 0: none).
+void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double cap_mps, double floor_km = 0.0) {
   const auto c = seed_case(file);
   const LinearModel model(case_kappa(c));
   const auto grid = optimum_grid(c);
   OptimumOptions o;
   o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
   if (cap_mps > 0.0) o.cap_per_burn_mps = cap_mps;
+  if (floor_km > 0.0)
+    o.altitude_floor = AltitudeFloor{floor_km * 1e3, c.orbit.semi_major_axis_m - c.orbit.earth.radius_m,
+                                     c.orbit.mean_motion_rad_per_s()};
   double f = 0.0;
   for (auto _ : state) {
     const auto r = constrained_optimum(model, grid, c.b, o);
@@ -45,6 +49,7 @@ void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double
     f = r.strategy.total_dv_mps();
     state.counters["rounds"] = r.rounds;
     state.counters["ipopt_iterations"] = r.iterations;
+    state.counters["altitude_rounds"] = r.altitude_rounds;
     benchmark::DoNotOptimize(f);
   }
   state.counters["F_mps"] = f;
@@ -62,6 +67,13 @@ BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75, std::string("atv_case2_copla
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case1_cap_40, std::string("atv_case1_coplanar.json"), 40.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_uncapped, std::string("atv_case3_noncoplanar.json"), 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_floor_200km, std::string("atv_case2_coplanar.json"), 0.0, 200.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75_floor_200km, std::string("atv_case2_coplanar.json"), 75.0, 200.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_floor_200km, std::string("atv_case3_noncoplanar.json"), 0.0,
+                  200.0)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

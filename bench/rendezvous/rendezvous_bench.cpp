@@ -39,9 +39,7 @@ void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double
   OptimumOptions o;
   o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
   if (cap_mps > 0.0) o.cap_per_burn_mps = cap_mps;
-  if (floor_km > 0.0)
-    o.altitude_floor = AltitudeFloor{floor_km * 1e3, c.orbit.semi_major_axis_m - c.orbit.earth.radius_m,
-                                     c.orbit.mean_motion_rad_per_s()};
+  if (floor_km > 0.0) o.altitude_floor = altitude_floor_over(c.orbit, floor_km * 1e3);
   double f = 0.0;
   for (auto _ : state) {
     const auto r = constrained_optimum(model, grid, c.b, o);

@@ -114,10 +114,7 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
     o.cap_per_revolution_mps = c.optimum->cap_per_revolution_mps;
     const std::optional<double> floor_m = a.min_altitude_m ? (*a.min_altitude_m < 0.0 ? std::nullopt : a.min_altitude_m)
                                                            : c.optimum->min_altitude_m;
-    if (floor_m) {
-      o.altitude_floor = AltitudeFloor{*floor_m, c.orbit.semi_major_axis_m - c.orbit.earth.radius_m,
-                                       c.orbit.mean_motion_rad_per_s()};
-    }
+    if (floor_m) o.altitude_floor = altitude_floor_over(c.orbit, *floor_m);
     if (a.cap_per_burn_mps) o.cap_per_burn_mps = a.cap_per_burn_mps;
     if (a.cap_per_revolution_mps) o.cap_per_revolution_mps = a.cap_per_revolution_mps;
     OptimumResult r;

@@ -1174,6 +1174,10 @@ OptimumResult constrained_optimum(const LinearModel& model, const std::vector<Gr
   return result;
 }
 
+AltitudeFloor altitude_floor_over(const ReferenceOrbit& orbit, double min_altitude_m) {
+  return {min_altitude_m, orbit.semi_major_axis_m - orbit.earth.radius_m, orbit.mean_motion_rad_per_s()};
+}
+
 LinearAltitude linear_lowest_altitude(const LinearModel& model, const DeviationVector& b, const Strategy& strategy,
                                       const AltitudeFloor& floor, double psi_from_rad, double step_rad) {
   validate_strategy(strategy);

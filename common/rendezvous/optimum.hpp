@@ -38,6 +38,7 @@
 #include "rendezvous/application_points.hpp"
 #include "rendezvous/case_types.hpp"
 #include "rendezvous/linear_model.hpp"
+#include "rendezvous/reference_orbit.hpp"
 
 namespace gnc::rendezvous {
 
@@ -51,6 +52,9 @@ struct AltitudeFloor {
   double reference_altitude_m = 0.0;  // h_ref: the station's circular reference orbit
   double mean_motion_rad_per_s = 0.0; // n of that orbit
 };
+
+// The floor h_min over the station's circular reference orbit (h_ref and n taken from it).
+AltitudeFloor altitude_floor_over(const ReferenceOrbit& orbit, double min_altitude_m);
 
 // Lowest chaser altitude of a strategy in the linear theory, sampled every step from ψ_from to rendezvous
 // (and at every impulse), with the time-to-go where it occurs.

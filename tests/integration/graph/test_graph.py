@@ -433,6 +433,16 @@ class Watch:
             (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id and e.get("state") == state),
             None), timeout)
 
+    def wait_verdict(self, cmd_id, timeout):
+        """The planner's verdict on a maneuver: its PLAN_READY or REJECTED ack, whichever comes."""
+        return self.wait(f"PLAN_READY or REJECTED of {cmd_id}", lambda ev: next(
+            (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id
+             and e.get("state") in ("PLAN_READY", "REJECTED")), None), timeout)
+
+    def wait_plan(self, plan_id, timeout):
+        return self.wait(f"the plan {plan_id}", lambda ev: next(
+            (e for e in ev if e.get("event") == "plan" and e["plan_id"] == plan_id), None), timeout)
+
     def wait_sim_time(self, t_s, timeout):
         return self.wait(f"sim time {t_s:.0f} s", lambda ev: next(
             (e for e in ev if e.get("event") == "attitude" and e["t_s"] >= t_s), None), timeout)
@@ -508,8 +518,7 @@ def case_eigenaxis(c):
     wall = time.monotonic() - t0
     check(rc == 0, f"maneuver --wait exited {rc}, expected 0 (COMPLETED)")
     check_lifecycle(acks_of(out, cmd), cmd)
-    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
-                                               None), 20)
+    plan = w.wait_plan(cmd, 20)
     start, duration = plan["start_t_s"], plan["duration_s"]
     done_t = acks_of(out, cmd)[-1]["t_s"]
     check(abs(duration - 93 * 60) < 1e-6, f"plan duration {duration} s, expected 5580")
@@ -568,8 +577,7 @@ def case_frozen_sun_alarm(c):
                             "--start", "orbit-noon"], cmd, timeout_s=60)
     check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
     check(not [a for a in acks_of(out, cmd) if a["state"] in ("REJECTED", "FAILED")], f"{cmd} refused: {out}")
-    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
-                                               None), 30)
+    plan = w.wait_plan(cmd, 30)
     noon = plan["start_t_s"]
     k = round(noon / o.period_s)
     check(k >= 1 and abs(noon - k * o.period_s) < 30,
@@ -779,16 +787,13 @@ def case_opm(c):
     check(rc == 0, f"opm maneuver exited {rc}, expected 0 (accepted)")
     planning = w.wait_ack(first, "PLANNING", 30)
     check("cold" in planning["reason"], f"first OPM PLANNING detail does not say cold: {planning['reason']}")
-    ready = w.wait(f"PLAN_READY or REJECTED of {first}", lambda ev: next(
-        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == first
-         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 120)
+    ready = w.wait_verdict(first, 120)
     check(ready["state"] == "PLAN_READY", f"the OPM was rejected: {ready['reason']}")
     check(ready["t_s"] > planning["t_s"], f"the sim clock stood still while solving: PLANNING at t={planning['t_s']}, "
           f"PLAN_READY at t={ready['t_s']}")
     log(f"cold OPM: PLANNING t={planning['t_s']} -> PLAN_READY t={ready['t_s']} (sim clock ran "
         f"{ready['t_s'] - planning['t_s']:.1f} s during solve + screening): {ready['reason']}")
-    plan1 = w.wait("the first plan", lambda ev: next((e for e in ev if e.get("event") == "plan"
-                                                       and e["plan_id"] == first), None), 20)
+    plan1 = w.wait_plan(first, 20)
     # abort the pending plan (it waits for noon) and command the same maneuver again: a warm re-plan
     rc, _ = c.command(w, ["abort"], c.new_id("abort"), timeout_s=30)
     check(rc == 0, f"abort of the pending OPM exited {rc}")
@@ -799,13 +804,10 @@ def case_opm(c):
     planning2 = w.wait_ack(cmd, "PLANNING", 30)
     check("warm" in planning2["reason"] and first in planning2["reason"],
           f"the re-plan of the same maneuver is not warm-started from {first}: {planning2['reason']}")
-    ready2 = w.wait(f"PLAN_READY or REJECTED of {cmd}", lambda ev: next(
-        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
-         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 120)
+    ready2 = w.wait_verdict(cmd, 120)
     check(ready2["state"] == "PLAN_READY", f"the warm OPM re-plan was rejected: {ready2['reason']}")
     log(f"warm OPM: PLANNING t={planning2['t_s']} -> PLAN_READY t={ready2['t_s']}: {ready2['reason']}")
-    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
-                                               None), 20)
+    plan = w.wait_plan(cmd, 20)
     noon, duration = plan["start_t_s"], plan["duration_s"]
     k = round(noon / o.period_s)
     check(k >= 1 and abs(noon - k * o.period_s) < 30, f"orbit-noon start at t={noon} s is not a noon")
@@ -942,13 +944,10 @@ def case_tcopm(c):
     rc, out = c.command(w, args, cmd, timeout_s=60)
     check(rc == 0, f"tcopm maneuver exited {rc}, expected 0 (accepted)")
     planning = w.wait_ack(cmd, "PLANNING", 30)
-    ready = w.wait(f"PLAN_READY or REJECTED of {cmd}", lambda ev: next(
-        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
-         and e.get("state") in ("PLAN_READY", "REJECTED")), None), 400)
+    ready = w.wait_verdict(cmd, 400)
     check(ready["state"] == "PLAN_READY", f"the TCOPM was rejected: {ready['reason']}")
     log(f"TCOPM: PLANNING t={planning['t_s']} -> PLAN_READY t={ready['t_s']} (start t={start_t}): {ready['reason']}")
-    plan = w.wait("the plan", lambda ev: next((e for e in ev if e.get("event") == "plan" and e["plan_id"] == cmd),
-                                               None), 20)
+    plan = w.wait_plan(cmd, 20)
     check(plan["algorithm"] == "tcopm", f"plan algorithm {plan['algorithm']}")
     check(abs(plan["start_t_s"] - start_t) < 1e-6, f"plan starts at t={plan['start_t_s']}, asked t={start_t}")
     check(abs(plan["duration_s"] - 93 * 60) < 1e-6, f"plan duration {plan['duration_s']} s, expected 5580")

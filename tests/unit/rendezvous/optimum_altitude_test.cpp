@@ -11,6 +11,7 @@
 #include "rendezvous/propagate.hpp"
 #include "rendezvous/solve.hpp"
 #include "rendezvous/split.hpp"
+#include "optimum_setup.hpp"
 #include "seed_cases.hpp"
 
 namespace gnc::rendezvous {
@@ -20,32 +21,8 @@ using test::load_seed_case;
 
 constexpr double kSlackMps = 1e-4;  // as optimum_test.cpp: Ipopt tolerance and purification on F
 
-AltitudeFloor floor_of(const RendezvousCase& c, double min_altitude_m) {
-  return {min_altitude_m, c.orbit.semi_major_axis_m - c.orbit.earth.radius_m, c.orbit.mean_motion_rad_per_s()};
-}
-
-struct Setup {
-  RendezvousCase c;
-  LinearModel model;
-  std::vector<GridPoint> grid;
-  Strategy reference;  // solved at the seed's points (κ fitted)
-  Strategy split;
-  OptimumOptions options;
-};
-
-Setup setup(const std::string& file) {
-  auto c = load_seed_case(file);
-  const LinearModel model(case_kappa(c));
-  auto grid = optimum_grid(c);
-  const auto reference = solve_strategy(model, c.points, c.b).strategy;
-  const auto split = split_first_maneuver(
-      model, c.points, c.b,
-      {0.5, c.mode == CaseMode::noncoplanar ? WeightForm::lateral_in_first : WeightForm::uniform});
-  grid.push_back({split.second_psi_rad, revolution_of(*c.rendezvous, split.second_psi_rad)});
-  OptimumOptions o;
-  o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
-  return {std::move(c), model, std::move(grid), reference, split.strategy, o};
-}
+using Setup = test::OptimumSetup;
+const auto setup = test::prepare_optimum;
 
 double propagated_lowest(const Setup& s, const Strategy& st) {
   return propagate_strategy(s.c.orbit, s.c.rendezvous->u_rad, s.c.b, st, s.model, s.c.propagation)
@@ -67,12 +44,12 @@ class SeedAltitude : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SeedAltitude, FloorKeepsTheOptimumFlyable) {
   const auto s = setup(GetParam());
-  const AltitudeFloor fl = floor_of(s.c, kFloorM);
+  const AltitudeFloor fl = altitude_floor_over(s.c.orbit, kFloorM);
   const double grid_start = s.grid.front().psi_rad;  // the grid's first point (grid by decreasing ψ)
   for (bool capped : {false, true}) {
     OptimumOptions o = s.options;
     o.altitude_floor = fl;
-    if (capped) o.cap_per_burn_mps = s.split.max_burn_mps();
+    if (capped) o.cap_per_burn_mps = s.split.strategy.max_burn_mps();
     const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
     ASSERT_TRUE(r.solved) << r.solver_status;
     EXPECT_TRUE(r.caps_respected);
@@ -87,7 +64,7 @@ TEST_P(SeedAltitude, FloorKeepsTheOptimumFlyable) {
     EXPECT_NEAR(*r.min_linear_altitude_m, lin.min_altitude_m, kSamplingMarginM);
     EXPECT_GE(prop, kFloorM - kLinearisationMarginM);
     // Never above a seed strategy that itself keeps the floor (in the same linear theory, on this grid).
-    const Strategy& seed = capped ? s.split : s.reference;
+    const Strategy& seed = capped ? s.split.strategy : s.reference.strategy;
     const auto seed_lin = linear_lowest_altitude(s.model, s.c.b, seed, fl, grid_start - kAltitudeSampleStepRad);
     if (seed_lin.min_altitude_m >= kFloorM) {
       EXPECT_LE(r.strategy.total_dv_mps(), seed.total_dv_mps() + kSlackMps);
@@ -108,7 +85,7 @@ TEST(rendezvous_OptimumAltitude, Case2WithTheFloorStillBeatsTheSeed) {
   ASSERT_TRUE(free.solved);
   EXPECT_LT(propagated_lowest(s, free.strategy), 0.0);
   OptimumOptions o = s.options;
-  o.altitude_floor = floor_of(s.c, kFloorM);
+  o.altitude_floor = altitude_floor_over(s.c.orbit, kFloorM);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   ASSERT_TRUE(r.solved) << r.solver_status;
   EXPECT_LE(r.strategy.total_dv_mps(), 197.5);
@@ -126,7 +103,7 @@ TEST(rendezvous_OptimumAltitude, UnreachableFloorIsReportedPromptly) {
   const double catch_up_m = 1.5 * 5e3 * psi0;
   const double phasing_m = 29.472 * std::numbers::pi / 180.0 * s.c.orbit.semi_major_axis_m;
   ASSERT_LT(catch_up_m, 0.75 * phasing_m);
-  o.altitude_floor = floor_of(s.c, 455e3);
+  o.altitude_floor = altitude_floor_over(s.c.orbit, 455e3);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   EXPECT_FALSE(r.solved);
   EXPECT_TRUE(r.strategy.maneuvers.empty());
@@ -143,10 +120,10 @@ TEST(rendezvous_OptimumAltitude, UnreachableFloorIsReportedPromptly) {
 TEST(rendezvous_OptimumAltitude, FloorAboveTheStartIsReportedWithoutSolving) {
   const auto s = setup("atv_case3_noncoplanar.json");
   const double psi0 = s.grid.front().psi_rad;
-  const AltitudeFloor probe = floor_of(s.c, 0.0);
+  const AltitudeFloor probe = altitude_floor_over(s.c.orbit, 0.0);
   const double h0 = probe.reference_altitude_m - s.model.free_drift_deviation(s.c.b, psi0)[0] / probe.mean_motion_rad_per_s;
   OptimumOptions o = s.options;
-  o.altitude_floor = floor_of(s.c, h0 + 1e3);
+  o.altitude_floor = altitude_floor_over(s.c.orbit, h0 + 1e3);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   EXPECT_FALSE(r.solved);
   EXPECT_EQ(r.solver_status, "Infeasible_Altitude");
@@ -155,16 +132,16 @@ TEST(rendezvous_OptimumAltitude, FloorAboveTheStartIsReportedWithoutSolving) {
   EXPECT_NEAR(*r.min_linear_altitude_m, h0, 1.0);
   // A floor below the start altitude goes to the LP (the seed cases' 200 km).
   ASSERT_LT(kFloorM, h0);
-  o.altitude_floor = floor_of(s.c, kFloorM);
+  o.altitude_floor = altitude_floor_over(s.c.orbit, kFloorM);
   EXPECT_NE(constrained_optimum(s.model, s.grid, s.c.b, o).rounds, 0);
 }
 
 TEST(rendezvous_OptimumAltitude, BadFloorsThrow) {
   const auto s = setup("atv_case2_coplanar.json");
   OptimumOptions o = s.options;
-  o.altitude_floor = floor_of(s.c, 460e3);  // at the reference orbit
+  o.altitude_floor = altitude_floor_over(s.c.orbit, 460e3);  // at the reference orbit
   EXPECT_THROW(constrained_optimum(s.model, s.grid, s.c.b, o), std::invalid_argument);
-  o.altitude_floor = floor_of(s.c, 200e3);
+  o.altitude_floor = altitude_floor_over(s.c.orbit, 200e3);
   o.altitude_floor->mean_motion_rad_per_s = 0.0;
   EXPECT_THROW(constrained_optimum(s.model, s.grid, s.c.b, o), std::invalid_argument);
 }

@@ -8,6 +8,7 @@
 #include "rendezvous/bounds.hpp"
 #include "rendezvous/optimum.hpp"
 #include "rendezvous/split.hpp"
+#include "optimum_setup.hpp"
 #include "seed_cases.hpp"
 
 namespace gnc::rendezvous {
@@ -19,29 +20,8 @@ using test::load_seed_case;
 // purification's re-solve leave F within micro-m/s of the optimum.
 constexpr double kSlackMps = 1e-4;
 
-struct Prepared {
-  RendezvousCase c;
-  LinearModel model;
-  std::vector<GridPoint> grid;  // 72 h at 1°, plus the reference points
-  Solution reference;
-  SplitResult split;
-  OptimumOptions options;
-};
-
-Prepared prepare(const std::string& file) {
-  auto c = load_seed_case(file);
-  const LinearModel model(case_kappa(c));
-  auto grid = optimum_grid(c);
-  const auto reference = solve_strategy(model, c.points, c.b);
-  const auto split = split_first_maneuver(
-      model, c.points, c.b,
-      {0.5, c.mode == CaseMode::noncoplanar ? WeightForm::lateral_in_first : WeightForm::uniform});
-  const RendezvousPoint rdv = *c.rendezvous;
-  grid.push_back({split.second_psi_rad, revolution_of(rdv, split.second_psi_rad)});
-  OptimumOptions options;
-  options.components = c.optimum->components.value_or(default_optimum_components(c.mode));
-  return {std::move(c), model, std::move(grid), reference, split, options};
-}
+using Prepared = test::OptimumSetup;
+const auto prepare = test::prepare_optimum;
 
 void check_caps(const OptimumResult& r, const OptimumOptions& o, const std::vector<GridPoint>& grid) {
   EXPECT_TRUE(r.caps_respected);

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -31,7 +33,16 @@ Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id) {
   if (factory->get_participant_qos_from_profile("gnc_participant", qos) != ReturnCode::RETCODE_OK)
     throw BusError(path + ": no participant profile 'gnc_participant'");
   if (!options.participant_name.empty()) qos.name(options.participant_name);
-  participant_ = factory->create_participant(options.domain_id, qos);
+  // Participant id from the pid rather than the lowest free one: a service restarted after a SIGKILL would
+  // otherwise get its dead predecessor's id, hence its shared-memory port number, while the other processes
+  // still hold the dead port open -- samples to the restarted service vanish there. Ports of ids 1..100 stay
+  // inside the domain's 250-port range; if the id is taken by a live process, Fast DDS picks one itself.
+  if (qos.wire_protocol().participant_id < 0) {
+    qos.wire_protocol().participant_id = 1 + static_cast<int32_t>(::getpid() % 100);
+    participant_ = factory->create_participant(options.domain_id, qos);
+    if (!participant_) qos.wire_protocol().participant_id = -1;
+  }
+  if (!participant_) participant_ = factory->create_participant(options.domain_id, qos);
   if (!participant_) throw BusError("cannot create DDS participant on domain " + std::to_string(options.domain_id));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -1,4 +1,4 @@
-# Shared libraries. Domain libraries (everything but bus/) touch no DDS, no files, no clock.
+# Shared libraries. Domain libraries (everything but bus/, persist/, runtime/) touch no DDS, no files, no clock.
 add_subdirectory(math)
 add_subdirectory(frames)
 add_subdirectory(ephemeris)
@@ -9,6 +9,9 @@ add_subdirectory(spacecraft)
 add_subdirectory(planning)
 add_subdirectory(maneuver)
 add_subdirectory(bus)
+add_subdirectory(lockstep)
+add_subdirectory(persist)
+add_subdirectory(runtime)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rendezvous/CMakeLists.txt)
   add_subdirectory(rendezvous)
 endif()

@@ -156,7 +156,8 @@ class Reader : private fdds::DataReaderListener {
     reader_ = bus.subscriber()->create_datareader_with_profile(
         bus.topic<PubSubType>(spec), "r." + std::string(spec.profile), this,
         fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
-                                           << fdds::StatusMask::liveliness_changed());
+                                           << fdds::StatusMask::liveliness_changed()
+                                           << fdds::StatusMask::requested_deadline_missed());
     if (!reader_) throw BusError("cannot create reader for " + name_ + " (profile r." + std::string(spec.profile) + ")");
   }
   ~Reader() override { bus_.subscriber()->delete_datareader(reader_); }
@@ -165,6 +166,8 @@ class Reader : private fdds::DataReaderListener {
 
   int matched() const { return matched_.load(); }
   std::uint64_t received() const { return received_.load(); }
+  // Deadline periods (the topic's deadline QoS) in which no sample arrived from a matched writer.
+  std::uint64_t deadline_misses() const { return deadline_misses_.load(); }
   bool wait_for_writers(int count, std::chrono::milliseconds timeout) const {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (matched_.load() < count) {
@@ -187,6 +190,9 @@ class Reader : private fdds::DataReaderListener {
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override {
     matched_.store(info.current_count);
   }
+  void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& status) override {
+    deadline_misses_.store(static_cast<std::uint64_t>(status.total_count));
+  }
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
     if (on_liveliness_)
       on_liveliness_({status.alive_count, status.not_alive_count, status.alive_count_change, handle_key(status.last_publication_handle)});
@@ -198,6 +204,7 @@ class Reader : private fdds::DataReaderListener {
   fdds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint64_t> received_{0};
+  std::atomic<std::uint64_t> deadline_misses_{0};
 };
 
 }  // namespace gnc::bus

@@ -20,6 +20,7 @@ void Executive::hold_at(const math::Quat& q_B_L, double t_s, std::string id) {
   r.duration_s = 1.0;
   hold_ = std::make_unique<planning::EigenaxisManeuver>(r, model_, ephemeris_);
   hold_q_B_L_ = math::canonical(q_B_L);
+  hold_t0_s_ = t_s;
   context_id_ = std::move(id);
 }
 
@@ -29,24 +30,50 @@ std::variant<Plan, std::string> Executive::plan(const ManeuverRequest& request, 
   if (auto* reason = std::get_if<std::string>(&resolved)) return *reason;
   if (std::get<ResolvedRequest>(resolved).algorithm != "eigenaxis")
     return "algorithm " + request.algorithm + " is planned by the optimal planner, not the executive";
+  try {
+    Plan p = eigenaxis_plan_for(std::get<ResolvedRequest>(resolved));
+    const double propellant = p.screening.predicted_propellant_kg;
+    p.screening = screen(p.samples, propellant, propellant, thresholds_);
+    return p;
+  } catch (const std::invalid_argument& e) {
+    return std::string("cannot plan: ") + e.what();
+  }
+}
+
+Plan Executive::eigenaxis_plan_for(const ResolvedRequest& request) const {
   Plan p;
-  p.request = std::get<ResolvedRequest>(resolved);
+  p.request = request;
   planning::EigenaxisRequest r;
   r.q_B_L0 = p.request.from.q_B_L();
   r.q_B_Lf = p.request.to.q_B_L();
   r.t0_s = p.request.t0_s;
   r.duration_s = p.request.duration_s;
-  try {
-    const auto path = std::make_shared<const planning::EigenaxisManeuver>(r, model_, ephemeris_);
-    p.reference = [path](double t) { return path->at(t); };
-    p.samples = path->sample(options_.plan_sample_dt_s);
-    const double propellant = path->predicted_propellant_kg();
-    p.detail = "eigenaxis";
-    p.screening = screen(p.samples, propellant, propellant, thresholds_);
-  } catch (const std::invalid_argument& e) {
-    return std::string("cannot plan: ") + e.what();
-  }
+  const auto path = std::make_shared<const planning::EigenaxisManeuver>(r, model_, ephemeris_);
+  p.reference = [path](double t) { return path->at(t); };
+  p.samples = path->sample(options_.plan_sample_dt_s);
+  p.screening.predicted_propellant_kg = path->predicted_propellant_kg();
+  p.screening.eigenaxis_propellant_kg = p.screening.predicted_propellant_kg;
+  p.detail = "eigenaxis";
   return p;
+}
+
+void Executive::restore(const Snapshot& s, std::optional<Plan> plan) {
+  hold_at(s.hold_q_B_L, s.hold_t0_s, s.context_id);
+  plan_ = std::move(plan);
+  planning_.reset();
+  started_ = plan_ && s.started;
+  last_ = hold_->at(s.hold_t0_s);
+}
+
+std::optional<std::string> Executive::end_and_hold(const math::Quat& q_B_L, double t_now_s, const std::string& id) {
+  std::optional<std::string> ended;
+  if (plan_) ended = plan_->request.id;
+  else if (planning_) ended = planning_;
+  plan_.reset();
+  planning_.reset();
+  started_ = false;
+  hold_at(q_B_L, t_now_s, id);
+  return ended;
 }
 
 std::optional<std::string> Executive::busy() const {

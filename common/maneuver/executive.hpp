@@ -13,6 +13,7 @@
 #include "maneuver/request.hpp"
 #include "maneuver/screening.hpp"
 #include "planning/eigenaxis.hpp"
+#include "planning/optimal/optimal_plan.hpp"
 
 namespace gnc::maneuver {
 
@@ -22,6 +23,7 @@ struct Plan {
   trajectory::Trajectory samples;  // the planned path every sample_dt (plan message, screening)
   Screening screening;
   std::string detail;              // how it was planned (optimal: solver and closed-loop figures), one line
+  std::shared_ptr<const planning::optimal::OptimalPlan> optimal;  // OPM/TCOPM: the solution (what a restart rebuilds)
   double t0_s() const { return request.t0_s; }
   double tf_s() const { return request.t0_s + request.duration_s; }
 };
@@ -71,6 +73,23 @@ class Executive {
   std::variant<std::string, std::string> abort(const std::string& id, double t_now_s);
 
   TickReference at_tick(double t_s);
+
+  // What a restarted planner needs to resume exactly: the hold (attitude, its start, the context id) and whether
+  // the committed plan has started. The plan itself is rebuilt by the caller (eigenaxis_plan_for / the optimal
+  // planner) and handed to restore().
+  struct Snapshot {
+    math::Quat hold_q_B_L = math::Quat::Identity();
+    double hold_t0_s = 0.0;
+    std::string context_id;
+    bool started = false;
+  };
+  Snapshot snapshot() const { return {hold_q_B_L_, hold_t0_s_, context_id_, started_}; }
+  void restore(const Snapshot& snapshot, std::optional<Plan> plan);
+  // The plan's reference path for an eigenaxis request (what plan() flies), without validation or screening.
+  Plan eigenaxis_plan_for(const ResolvedRequest& request) const;
+  // Ends the pending or flying maneuver without completing it and holds `q_B_L` (the measured attitude) from
+  // t_now_s under `id`; returns the ended maneuver's id, if there was one.
+  std::optional<std::string> end_and_hold(const math::Quat& q_B_L, double t_now_s, const std::string& id);
   const std::optional<Plan>& plan_in_progress() const { return plan_; }
   // The attitude the vehicle is told to hold now (the start of a maneuver unless --from says otherwise).
   const math::Quat& current_q_B_L() const { return hold_q_B_L_; }
@@ -87,6 +106,7 @@ class Executive {
   bool started_ = false;
   std::unique_ptr<planning::EigenaxisManeuver> hold_;
   math::Quat hold_q_B_L_;
+  double hold_t0_s_ = 0.0;
   std::string context_id_;
   planning::ReferencePoint last_;
 };

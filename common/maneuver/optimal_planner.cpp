@@ -1,4 +1,5 @@
 #include "maneuver/optimal_planner.hpp"
+#include "planning/optimal/transcription.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -64,6 +65,28 @@ std::variant<OptimalJob, std::string> OptimalPlanner::prepare(const ResolvedRequ
     job.warm_from = last_->id;
   }
   return job;
+}
+
+std::variant<Plan, std::string> OptimalPlanner::rebuild(const ResolvedRequest& r, bool thermal, std::vector<double> x) const {
+  auto prepared = prepare(r, false);
+  if (const auto* reason = std::get_if<std::string>(&prepared)) return *reason;
+  opt::PlanRequest rq = std::get<OptimalJob>(prepared).plan_request;
+  if (!thermal) rq.algorithm = opt::Algorithm::kOpm;
+  try {
+    const auto tr = std::make_shared<const opt::Transcription>(rq, model_, ephemeris_);
+    if (static_cast<int>(x.size()) != tr->n_vars())
+      return "saved solution has " + std::to_string(x.size()) + " variables, the transcription " + std::to_string(tr->n_vars());
+    const auto plan = std::make_shared<const opt::OptimalPlan>(tr, std::move(x), ephemeris_);
+    Plan p;
+    p.request = r;
+    p.reference = [plan](double t) { return plan->at(t); };
+    p.optimal = plan;
+    p.samples = plan->sample(options_.plan_sample_dt_s);
+    p.detail = r.algorithm + " restored from checkpoint";
+    return p;
+  } catch (const std::invalid_argument& e) {
+    return std::string("cannot rebuild the plan: ") + e.what();
+  }
 }
 
 std::string OptimalPlanner::describe(const OptimalJob& job) const {
@@ -174,6 +197,7 @@ OptimalOutcome OptimalPlanner::run(const OptimalJob& job, const std::function<do
   p.request = job.request;
   p.request.t0_s = plan->t0_s();
   p.reference = [plan](double t) { return plan->at(t); };
+  p.optimal = plan;
   p.samples = plan->sample(options_.plan_sample_dt_s);
   p.screening.predicted_propellant_kg = sc.closed_loop.propellant_kg;  // what the vehicle is predicted to use
   p.screening.eigenaxis_propellant_kg = sc.eigenaxis_propellant_kg;

@@ -83,6 +83,10 @@ class OptimalPlanner {
   OptimalOutcome run(const OptimalJob& job, const std::function<double()>& sim_now, const std::atomic<bool>* cancel) const;
   // Keeps a converged solution for warm re-plans. Logic thread.
   void remember(const OptimalOutcome& outcome);
+  // A restarted planner's plan: the solution `x` of the transcription it was solved on (TCOPM's when `thermal`,
+  // else the OPM's) for the committed request, streamed exactly as before (no solve, no screening). Returns the
+  // reason when it cannot be rebuilt (e.g. `x` does not fit the transcription).
+  std::variant<Plan, std::string> rebuild(const ResolvedRequest& request, bool thermal, std::vector<double> x) const;
   // A one-line description of the job for the PLANNING ack.
   std::string describe(const OptimalJob& job) const;
 

@@ -36,14 +36,17 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
-    <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness -->
+    <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness.
+         Liveliness of every service writer is MANUAL_BY_PARTICIPANT with a 1-s lease: it is asserted only by the
+         service's logic loop (runtime::ServiceRuntime::run, every 100 ms) and by its writes, so a hung or stopped
+         loop is LOST within 1 s -- AUTOMATIC would only prove that the DDS threads are alive. Readers request
+         AUTOMATIC (the weakest kind), which matches any writer kind. -->
     <data_writer profile_name="w.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -62,8 +65,7 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -83,8 +85,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -143,8 +144,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_writer>
     <data_reader profile_name="r.system_health">

@@ -3,33 +3,33 @@
 #include <cmath>
 #include <sstream>
 
-#include "bus/convert.hpp"
-#include "bus/shutdown.hpp"
+#include "bus/cdr_codec.hpp"
 #include "frames/attitude_arg.hpp"
 
 namespace gnc::services {
+namespace {
 
-AttitudePlannerService::AttitudePlannerService(bus::Bus& bus, const config::IssConfig& config, const AttitudePlannerOptions& options)
-    : bus_(bus), config_(config), options_(options) {
-  frames::parse_attitude(options_.initial_hold);  // a bad option fails at start
-  health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-attitude-planner");
-  command_writer_ = std::make_unique<bus::Writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>>(bus_, bus::kAttitudeCommand);
-  plan_writer_ = std::make_unique<bus::Writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>>(bus_, bus::kPlanManeuver);
-  acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-attitude-planner");
-  ephemeris_reader_ = std::make_unique<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(
-      bus_, bus::kEphemerisState, [this](const gnc::EphemerisState& e, const auto&) { events_.post([this, e] { on_ephemeris(e); }); });
-  ground_reader_ = std::make_unique<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(
-      bus_, bus::kGroundCommand, [this](const gnc::GroundCommand& c, const auto&) { events_.post([this, c] { on_ground_command(c); }); });
-}
+nlohmann::json quat_json(const math::Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+math::Quat quat_from(const nlohmann::json& j) { return math::Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(), j.at(3).get<double>()); }
 
-void AttitudePlannerService::ack(const std::string& id, gnc::AckState state, const std::string& reason) {
-  acks_->publish(id, state, t_now_, reason);
-  if (state == gnc::ACK_REJECTED || state == gnc::ACK_FAILED) log_.warn(id + " " + (state == gnc::ACK_REJECTED ? "rejected: " : "failed: ") + reason);
+}  // namespace
+
+AttitudePlannerService::AttitudePlannerService(runtime::ServiceRuntime& rt, const config::IssConfig& config, const AttitudePlannerOptions& options)
+    : rt_(rt), config_(config), options_(options) {
+  command_writer_ = rt_.writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>(bus::kAttitudeCommand);
+  plan_writer_ = rt_.writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>(bus::kPlanManeuver);
+  // Only the newest tick is answered: a restarted planner's history burst is not replayed.
+  ephemeris_reader_ = rt_.latest_reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>(
+      bus::kEphemerisState, [this](const gnc::EphemerisState& e) { on_ephemeris(e); });
+  attitude_reader_ = rt_.latest_reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>(
+      bus::kAttitudeState, [this](const gnc::AttitudeState& a) { on_attitude(a); });
+  rt_.on_ground_commands({gnc::GROUND_MANEUVER, gnc::GROUND_HOLD, gnc::GROUND_ABORT},
+                         [this](const gnc::GroundCommand& c) { on_ground_command(c); });
 }
 
 void AttitudePlannerService::publish_plan(const maneuver::Plan& p) {
   gnc::ManeuverPlan m;
-  m.header(bus::make_header("gnc-attitude-planner", ++plan_seq_, t_now_, 0));
+  m.header(bus::make_header(rt_.name(), ++plan_seq_, rt_.sim_time(), 0));
   m.plan_id(p.request.id.substr(0, 48));
   m.algorithm(p.request.algorithm);
   m.from_attitude(p.request.from.text.substr(0, 64));
@@ -55,19 +55,11 @@ void AttitudePlannerService::publish_plan(const maneuver::Plan& p) {
     ps.sunlit(s.sunlit);
     m.samples().push_back(ps);
   }
-  plan_writer_->write(m);
+  published_plan_ = m;
+  if (!plan_writer_->write(m)) ++rt_.counters().errors;
 }
 
 void AttitudePlannerService::on_ground_command(const gnc::GroundCommand& c) {
-  const std::string id = c.command_id().to_string();
-  const auto k = c.kind();
-  if (k == gnc::GROUND_ACK_ALARM || k == gnc::GROUND_SET_TIME_SCALE) return;  // other services' commands
-  if (id.empty()) return;
-  if (!seen_commands_.insert(id).second) {
-    log_.info("duplicate command " + id + " ignored");
-    return;
-  }
-  ack(id, gnc::ACK_RECEIVED);
   if (!executive_) {
     before_first_tick_.push_back(c);  // decided at the first tick, when the planner knows the time
     return;
@@ -76,44 +68,48 @@ void AttitudePlannerService::on_ground_command(const gnc::GroundCommand& c) {
 }
 
 void AttitudePlannerService::handle(const gnc::GroundCommand& c) {
-  const std::string id = c.command_id().to_string();
   switch (c.kind()) {
-    case gnc::GROUND_MANEUVER:
-      handle_maneuver(c);
-      return;
-    case gnc::GROUND_HOLD: {
-      if (const auto err = executive_->hold(id, c.to_attitude().to_string(), t_now_)) {
-        ++counters_.commands_rejected;
-        ack(id, gnc::ACK_REJECTED, *err);
-        return;
-      }
-      ++counters_.commands_accepted;
-      ack(id, gnc::ACK_ACCEPTED);
-      ack(id, gnc::ACK_COMPLETED, "holding");
-      log_.info("hold " + (c.to_attitude().to_string().empty() ? std::string("current attitude") : c.to_attitude().to_string()));
-      return;
-    }
-    case gnc::GROUND_ABORT: {
-      const bool planning = executive_->planning().has_value();
-      const auto result = executive_->abort(id, t_now_);
-      if (result.index() == 1) {
-        ++counters_.commands_rejected;
-        ack(id, gnc::ACK_REJECTED, std::get<1>(result));
-        return;
-      }
-      ++counters_.commands_accepted;
-      ack(id, gnc::ACK_ACCEPTED);
-      if (planning) worker_.cancel();  // the solve stops at its next iteration; its outcome is dropped
-      ack(std::get<0>(result), gnc::ACK_ABORTED, "aborted by " + id + (planning ? " while planning; solve cancelled" : ""));
-      ack(id, gnc::ACK_COMPLETED, "holding the attitude of the abort");
-      log_.info("maneuver " + std::get<0>(result) + " aborted");
-      return;
-    }
+    case gnc::GROUND_MANEUVER: handle_maneuver(c); return;
+    case gnc::GROUND_HOLD: handle_hold(c); return;
+    case gnc::GROUND_ABORT: handle_abort(c); return;
     default:
-      ++counters_.commands_rejected;
-      ack(id, gnc::ACK_REJECTED, "unknown command kind " + std::to_string(static_cast<int>(c.kind())));
+      ++rt_.counters().commands_rejected;
+      rt_.ack(c.command_id().to_string(), gnc::ACK_REJECTED, "unknown command kind " + std::to_string(static_cast<int>(c.kind())));
       return;
   }
+}
+
+void AttitudePlannerService::handle_hold(const gnc::GroundCommand& c) {
+  const std::string id = c.command_id().to_string();
+  if (const auto err = executive_->hold(id, c.to_attitude().to_string(), rt_.sim_time())) {
+    ++rt_.counters().commands_rejected;
+    rt_.ack(id, gnc::ACK_REJECTED, *err);
+    return;
+  }
+  ++rt_.counters().commands_accepted;
+  verdict_.reset();
+  save();
+  rt_.ack(id, gnc::ACK_ACCEPTED);
+  rt_.ack(id, gnc::ACK_COMPLETED, "holding");
+  rt_.log().info("hold " + (c.to_attitude().to_string().empty() ? std::string("current attitude") : c.to_attitude().to_string()));
+}
+
+void AttitudePlannerService::handle_abort(const gnc::GroundCommand& c) {
+  const std::string id = c.command_id().to_string();
+  const bool planning = executive_->planning().has_value();
+  const auto result = executive_->abort(id, rt_.sim_time());
+  if (result.index() == 1) {
+    ++rt_.counters().commands_rejected;
+    rt_.ack(id, gnc::ACK_REJECTED, std::get<1>(result));
+    return;
+  }
+  ++rt_.counters().commands_accepted;
+  if (planning) worker_.cancel();  // the solve stops at its next iteration; its outcome is dropped
+  save();
+  rt_.ack(id, gnc::ACK_ACCEPTED);
+  rt_.ack(std::get<0>(result), gnc::ACK_ABORTED, "aborted by " + id + (planning ? " while planning; solve cancelled" : ""));
+  rt_.ack(id, gnc::ACK_COMPLETED, "holding the attitude of the abort");
+  rt_.log().info("maneuver " + std::get<0>(result) + " aborted");
 }
 
 void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
@@ -121,58 +117,66 @@ void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
   maneuver::ManeuverRequest r{id, c.from_attitude().to_string(), c.to_attitude().to_string(), c.algorithm().to_string(),
                               c.duration_min(), c.start().to_string()};
   if (executive_->busy()) {  // one maneuver at a time: a second one while planning or flying is rejected
-    ++counters_.commands_rejected;
-    ack(id, gnc::ACK_REJECTED, executive_->busy_reason());
+    ++rt_.counters().commands_rejected;
+    rt_.ack(id, gnc::ACK_REJECTED, executive_->busy_reason());
     return;
   }
   // Validation first (REJECTED), then planning (FAILED if the planner cannot produce a plan).
   maneuver::ExecutiveOptions eo;
   const auto model = bus::make_ephemeris_model(config_.orbit, scenario_);
   const bool optimal = maneuver::is_optimal(r.algorithm);
-  const auto resolved = maneuver::resolve(r, executive_->current_q_B_L(), t_now_, dt_s_, model, eo.envelope,
+  const auto resolved = maneuver::resolve(r, executive_->current_q_B_L(), rt_.sim_time(), dt_s_, model, eo.envelope,
                                           optimal ? options_.optimal.now_lead_s : 0.0);
   if (const auto* reason = std::get_if<std::string>(&resolved)) {
-    ++counters_.commands_rejected;
-    ack(id, gnc::ACK_REJECTED, *reason);
+    ++rt_.counters().commands_rejected;
+    rt_.ack(id, gnc::ACK_REJECTED, *reason);
     return;
   }
   if (optimal) {
     start_optimal(std::get<maneuver::ResolvedRequest>(resolved), r.start == "now");
     return;
   }
-  ++counters_.commands_accepted;
-  ack(id, gnc::ACK_ACCEPTED);
-  ack(id, gnc::ACK_PLANNING, r.algorithm);
-  auto planned = executive_->plan(r, t_now_);
+  ++rt_.counters().commands_accepted;
+  rt_.ack(id, gnc::ACK_ACCEPTED);
+  rt_.ack(id, gnc::ACK_PLANNING, r.algorithm);
+  auto planned = executive_->plan(r, rt_.sim_time());
   if (const auto* reason = std::get_if<std::string>(&planned)) {
-    ack(id, gnc::ACK_FAILED, *reason);
+    rt_.ack(id, gnc::ACK_FAILED, *reason);
     return;
   }
-  auto& plan = std::get<maneuver::Plan>(planned);
+  commit(std::get<maneuver::Plan>(std::move(planned)));
+}
+
+void AttitudePlannerService::commit(maneuver::Plan plan) {
+  const std::string id = plan.request.id;
   publish_plan(plan);
   std::ostringstream ready;
-  ready.precision(3);
+  ready.precision(4);
   ready << "start t=" << plan.t0_s() << " s, " << plan.request.duration_s / 60.0 << " min, predicted propellant "
         << plan.screening.predicted_propellant_kg << " kg; " << plan.screening.verdict;
-  ack(id, gnc::ACK_PLAN_READY, ready.str());
-  log_.info("plan " + id + ": " + ready.str());
+  const std::string detail = plan.detail;
+  verdict_.reset();
   executive_->commit(std::move(plan));
+  save();  // the plan survives a restart from the moment it is announced
+  rt_.ack(id, gnc::ACK_PLAN_READY, ready.str());
+  rt_.log().info("plan " + id + ": " + ready.str() + "; " + detail);
 }
 
 void AttitudePlannerService::start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now) {
   auto prepared = optimal_->prepare(r, start_is_now);
   if (const auto* reason = std::get_if<std::string>(&prepared)) {
-    ++counters_.commands_rejected;
-    ack(r.id, gnc::ACK_REJECTED, *reason);
+    ++rt_.counters().commands_rejected;
+    rt_.ack(r.id, gnc::ACK_REJECTED, *reason);
     return;
   }
   auto job = std::get<maneuver::OptimalJob>(std::move(prepared));
-  ++counters_.commands_accepted;
-  ack(r.id, gnc::ACK_ACCEPTED);
+  ++rt_.counters().commands_accepted;
+  rt_.ack(r.id, gnc::ACK_ACCEPTED);
   const std::string what = optimal_->describe(job);
-  ack(r.id, gnc::ACK_PLANNING, what);
-  log_.info("planning " + r.id + ": " + what);
   executive_->begin_planning(r.id);
+  save();
+  rt_.ack(r.id, gnc::ACK_PLANNING, what);
+  rt_.log().info("planning " + r.id + ": " + what);
   worker_.start(r.id, [this, job = std::move(job)](const std::atomic<bool>* cancel) {
     return optimal_->run(job, [this] { return sim_now_.load(); }, cancel);
   });
@@ -186,64 +190,104 @@ void AttitudePlannerService::finish_optimal() {
   optimal_->remember(*outcome);
   std::ostringstream figures;
   figures.precision(3);
-  figures << "solve " << outcome->solve_s << " s + screen " << outcome->screen_s << " s wall"
-          << (outcome->warm ? " (warm)" : " (cold)");
+  figures << "solve " << outcome->solve_s << " s + screen " << outcome->screen_s << " s wall" << (outcome->warm ? " (warm)" : " (cold)");
   if (!outcome->plan) {
-    ++counters_.commands_rejected;
-    ack(outcome->id, gnc::ACK_REJECTED, outcome->reason);
-    log_.info("plan " + outcome->id + " rejected after " + figures.str());
+    ++rt_.counters().commands_rejected;
+    save();
+    rt_.ack(outcome->id, gnc::ACK_REJECTED, outcome->reason);
+    rt_.log().info("plan " + outcome->id + " rejected after " + figures.str());
     return;
   }
-  auto& plan = *outcome->plan;
-  if (plan.t0_s() < t_now_ + dt_s_ - 1e-9) {  // the worker checked against the sim time it saw; the clock moved on
-    ++counters_.commands_rejected;
-    ack(outcome->id, gnc::ACK_REJECTED, "the start t=" + std::to_string(plan.t0_s()) + " s passed while the plan was screened");
+  if (outcome->plan->t0_s() < rt_.sim_time() + dt_s_ - 1e-9) {  // the worker checked against the sim time it saw; the clock moved on
+    ++rt_.counters().commands_rejected;
+    save();
+    rt_.ack(outcome->id, gnc::ACK_REJECTED, "the start t=" + std::to_string(outcome->plan->t0_s()) + " s passed while the plan was screened");
     return;
   }
-  publish_plan(plan);
-  std::ostringstream ready;
-  ready.precision(4);
-  ready << "start t=" << plan.t0_s() << " s, " << plan.request.duration_s / 60.0 << " min; " << plan.screening.verdict;
-  ack(outcome->id, gnc::ACK_PLAN_READY, ready.str());
-  log_.info("plan " + outcome->id + ": " + ready.str() + "; " + plan.detail);
-  executive_->commit(std::move(plan));
+  commit(std::move(*outcome->plan));
+}
+
+void AttitudePlannerService::on_attitude(const gnc::AttitudeState& a) {
+  ++rt_.counters().samples_in;
+  measured_ = a;
+  judge_completion();
+}
+
+void AttitudePlannerService::judge_completion() {
+  if (!verdict_ || !measured_ || measured_->header().stamp().tick() < verdict_->tick) return;
+  const auto v = *verdict_;
+  verdict_.reset();
+  const double error_deg = math::rad_to_deg(math::attitude_error_rad(bus::from_wire(measured_->q_B_L()), v.target_q_B_L));
+  std::ostringstream why;
+  why.precision(3);
+  why << "measured final attitude error " << error_deg << " deg (tolerance " << options_.completion_tolerance_deg << " deg)";
+  save();
+  if (error_deg <= options_.completion_tolerance_deg) {
+    rt_.ack(v.id, gnc::ACK_COMPLETED, why.str());
+    rt_.log().info("maneuver " + v.id + " completed: " + why.str() + "; holding its target");
+  } else {
+    rt_.ack(v.id, gnc::ACK_FAILED, why.str());
+  }
+}
+
+void AttitudePlannerService::fail_and_hold_measured(const std::string& id, const std::string& reason) {
+  // Hold where the vehicle is (never slew back to an old hold): the measured attitude if known, else the last
+  // reference the vehicle was told to fly.
+  const math::Quat q = measured_ ? bus::from_wire(measured_->q_B_L()) : executive_->current_q_B_L();
+  executive_->end_and_hold(q, rt_.sim_time(), id);
+  verdict_.reset();
+  save();
+  rt_.ack(id, gnc::ACK_FAILED, reason + (measured_ ? "; holding the measured attitude" : "; holding the last commanded attitude"));
+}
+
+void AttitudePlannerService::start(const gnc::EphemerisState& e) {
+  scenario_ = bus::scenario_of(e);
+  dt_s_ = 1.0 / e.control_rate_hz();
+  maneuver::ExecutiveOptions eo;
+  eo.control_dt_s = dt_s_;
+  auto oo = options_.optimal;
+  oo.control_rate_hz = e.control_rate_hz();
+  optimal_ = std::make_unique<maneuver::OptimalPlanner>(spacecraft::make_spacecraft_model(config_),
+                                                        bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal, oo);
+  executive_ = std::make_unique<maneuver::Executive>(spacecraft::make_spacecraft_model(config_),
+                                                     bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal,
+                                                     frames::parse_attitude(options_.initial_hold).q_B_L(),
+                                                     "hold-" + options_.initial_hold, eo);
+  if (const auto& saved = rt_.restored_state()) {
+    restore(*saved);
+  } else {
+    rt_.log().info("holding " + options_.initial_hold + " from tick " + std::to_string(e.header().stamp().tick()));
+  }
+  for (const auto& c : before_first_tick_) handle(c);
+  before_first_tick_.clear();
 }
 
 void AttitudePlannerService::on_ephemeris(const gnc::EphemerisState& e) {
-  ++counters_.samples_in;
-  t_now_ = e.header().stamp().t_s();
-  sim_now_ = t_now_;
-  log_.set_sim_time(t_now_);
-  if (!executive_) {
-    scenario_ = bus::scenario_of(e);
-    dt_s_ = 1.0 / e.control_rate_hz();
-    maneuver::ExecutiveOptions eo;
-    eo.control_dt_s = dt_s_;
-    auto oo = options_.optimal;
-    oo.control_rate_hz = e.control_rate_hz();
-    optimal_ = std::make_unique<maneuver::OptimalPlanner>(spacecraft::make_spacecraft_model(config_),
-                                                          bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal, oo);
-    executive_ = std::make_unique<maneuver::Executive>(spacecraft::make_spacecraft_model(config_),
-                                                       bus::make_ephemeris_model(config_.orbit, scenario_), config_.thermal,
-                                                       frames::parse_attitude(options_.initial_hold).q_B_L(),
-                                                       "hold-" + options_.initial_hold, eo);
-    log_.info("holding " + options_.initial_hold + " from tick " + std::to_string(e.header().stamp().tick()));
-    for (const auto& c : before_first_tick_) handle(c);
-    before_first_tick_.clear();
+  ++rt_.counters().samples_in;
+  const std::uint64_t k = e.header().stamp().tick();
+  if (last_tick_ && k <= *last_tick_) {
+    // The tick we answered, sent again (a restart on either side): the same answer again. Older: history.
+    if (k == *last_tick_ && last_command_ && command_writer_->write(*last_command_)) ++rt_.counters().samples_out;
+    return;
   }
-  const auto tick = executive_->at_tick(t_now_);
+  rt_.set_sim_time(e.header().stamp().t_s());
+  sim_now_ = rt_.sim_time();
+  if (!executive_) start(e);
+  const auto tick = executive_->at_tick(rt_.sim_time());
   for (const auto& ev : tick.events) {
     if (ev.kind == maneuver::EventKind::kStarted) {
-      ack(ev.id, gnc::ACK_EXECUTING);
-      log_.info("maneuver " + ev.id + " executing");
+      save();
+      rt_.ack(ev.id, gnc::ACK_EXECUTING);
+      rt_.log().info("maneuver " + ev.id + " executing");
     } else {
-      ack(ev.id, gnc::ACK_COMPLETED);
-      log_.info("maneuver " + ev.id + " completed; holding its target");
+      // The verdict waits for the measured attitude of this tick (the actuator answers it after us).
+      verdict_ = PendingVerdict{ev.id, k, executive_->current_q_B_L()};
+      save();
     }
   }
   const auto& ref = tick.reference;
   gnc::AttitudeCommand cmd;
-  cmd.header(bus::make_header("gnc-attitude-planner", ++seq_, t_now_, e.header().stamp().tick()));
+  cmd.header(bus::make_header(rt_.name(), ++seq_, rt_.sim_time(), k));
   cmd.command_id(tick.context_id.substr(0, 48));
   cmd.mode(tick.maneuvering ? gnc::COMMAND_MANEUVER : gnc::COMMAND_HOLD);
   cmd.streaming(true);
@@ -252,24 +296,101 @@ void AttitudePlannerService::on_ephemeris(const gnc::EphemerisState& e) {
   cmd.w_B(bus::to_wire(ref.w_B));
   cmd.w_dot_B(bus::to_wire(ref.wdot_B));
   cmd.tau_ff_B(bus::to_wire(ref.tau_ctrl_B));
-  if (command_writer_->write(cmd)) ++counters_.samples_out; else ++counters_.errors;
-  ++counters_.ticks;
+  last_tick_ = k;
+  last_command_ = cmd;
+  if (command_writer_->write(cmd)) ++rt_.counters().samples_out; else ++rt_.counters().errors;
+  ++rt_.counters().ticks;
+  judge_completion();
+}
+
+void AttitudePlannerService::save() {
+  if (!executive_) return;
+  const auto snap = executive_->snapshot();
+  nlohmann::json plan;
+  if (const auto& p = executive_->plan_in_progress()) {
+    nlohmann::json optimal;
+    if (p->optimal) optimal = {{"thermal", p->optimal->transcription().thermal()}, {"x", p->optimal->variables()}};
+    plan = {{"id", p->request.id}, {"algorithm", p->request.algorithm}, {"from", p->request.from.text}, {"to", p->request.to.text},
+            {"t0_s", p->request.t0_s}, {"duration_s", p->request.duration_s}, {"optimal", optimal}};
+  }
+  nlohmann::json verdict;
+  if (verdict_) verdict = {{"id", verdict_->id}, {"tick", verdict_->tick}, {"target_q_B_L", quat_json(verdict_->target_q_B_L)}};
+  rt_.checkpoint({{"executive", {{"hold_q_B_L", quat_json(snap.hold_q_B_L)}, {"hold_t0_s", snap.hold_t0_s},
+                                 {"context_id", snap.context_id}, {"started", snap.started}}},
+                  {"plan", plan},
+                  {"planning", executive_->planning() ? nlohmann::json(*executive_->planning()) : nlohmann::json()},
+                  {"published_plan", published_plan_ ? nlohmann::json(bus::encode_sample<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>(*published_plan_))
+                                                     : nlohmann::json()},
+                  {"verdict", verdict},
+                  {"seq", seq_},
+                  {"plan_seq", plan_seq_}});
+}
+
+void AttitudePlannerService::restore(const nlohmann::json& s) {
+  rt_.counters().restored = true;
+  std::string failed_id, failure;
+  try {
+    const auto& ex = s.at("executive");
+    maneuver::Executive::Snapshot snap{quat_from(ex.at("hold_q_B_L")), ex.at("hold_t0_s").get<double>(),
+                                       ex.at("context_id").get<std::string>(), ex.at("started").get<bool>()};
+    seq_ = s.at("seq").get<std::uint64_t>();
+    plan_seq_ = s.at("plan_seq").get<std::uint64_t>();
+    if (!s.at("published_plan").is_null())
+      published_plan_ = bus::decode_sample<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>(s.at("published_plan").get<std::string>());
+    if (!s.at("verdict").is_null()) {
+      const auto& v = s.at("verdict");
+      verdict_ = PendingVerdict{v.at("id").get<std::string>(), v.at("tick").get<std::uint64_t>(), quat_from(v.at("target_q_B_L"))};
+    }
+    std::optional<maneuver::Plan> plan;
+    if (const auto& p = s.at("plan"); !p.is_null()) {
+      maneuver::ResolvedRequest r;
+      r.id = p.at("id").get<std::string>();
+      r.algorithm = p.at("algorithm").get<std::string>();
+      r.from = frames::parse_attitude(p.at("from").get<std::string>());
+      r.to = frames::parse_attitude(p.at("to").get<std::string>());
+      r.t0_s = p.at("t0_s").get<double>();
+      r.duration_s = p.at("duration_s").get<double>();
+      if (p.at("optimal").is_null()) {
+        plan = executive_->eigenaxis_plan_for(r);
+      } else {
+        auto rebuilt = optimal_->rebuild(r, p.at("optimal").at("thermal").get<bool>(), p.at("optimal").at("x").get<std::vector<double>>());
+        if (auto* reason = std::get_if<std::string>(&rebuilt)) {
+          failed_id = r.id;
+          failure = "planner restarted and could not rebuild the plan: " + *reason;
+        } else {
+          plan = std::get<maneuver::Plan>(std::move(rebuilt));
+        }
+      }
+    }
+    executive_->restore(snap, std::move(plan));
+    if (const auto& planning = s.at("planning"); !planning.is_null()) {
+      failed_id = planning.get<std::string>();
+      failure = "planner restarted while planning: the solve was lost (send the maneuver again)";
+    }
+    if (published_plan_ && plan_writer_->write(*published_plan_)) rt_.log().info("plan " + published_plan_->plan_id().to_string() + " republished");
+    rt_.log().info("resumed: " + std::string(executive_->busy() ? "maneuver " + *executive_->busy() : "holding " + snap.context_id));
+  } catch (const std::exception& err) {
+    ++rt_.counters().errors;
+    rt_.log().error(std::string("checkpoint unusable (") + err.what() + "); holding the measured attitude");
+    failed_id = "restart";
+    failure = std::string("checkpoint unusable: ") + err.what();
+  }
+  if (!failed_id.empty()) fail_and_hold_measured(failed_id, failure);
 }
 
 int AttitudePlannerService::run() {
-  log_.info("domain " + std::to_string(bus_.domain_id()) + ", initial hold " + options_.initial_hold);
-  while (!bus::shutdown_requested()) {
-    events_.run_for(std::chrono::milliseconds(20));
+  rt_.log().info("domain " + std::to_string(rt_.bus().domain_id()) + ", initial hold " + options_.initial_hold);
+  runtime::ServiceRuntime::Loop loop;
+  loop.after_events = [this] {
     if (executive_) finish_optimal();
-    std::string detail = "idle";
-    if (executive_)
-      detail = executive_->planning() ? "planning " + *executive_->planning()
-               : executive_->busy()   ? "maneuver " + *executive_->busy()
-                                      : "holding";
-    health_->update("RUNNING", t_now_, counters_, detail);
-  }
-  log_.info("shutting down");
-  return 0;
+  };
+  loop.detail = [this] {
+    if (!executive_) return std::string("idle");
+    return executive_->planning() ? "planning " + *executive_->planning()
+           : executive_->busy()   ? "maneuver " + *executive_->busy()
+                                  : std::string("holding");
+  };
+  return rt_.run(loop);
 }
 
 }  // namespace gnc::services

@@ -1,23 +1,21 @@
 #pragma once
-// gnc-attitude-planner: the DDS shell over maneuver::Executive (DESIGN §8, §11). Answers every
-// ephemeris/state tick with one attitude/command (hold or maneuver reference), takes maneuver/hold/abort
-// ground commands through the full ground/ack lifecycle, and publishes each screened plan on plan/maneuver
-// before it flies.
+// gnc-attitude-planner: the DDS shell over maneuver::Executive. Answers the newest ephemeris/state tick with one
+// attitude/command (hold or maneuver reference), takes maneuver/hold/abort ground commands through the full
+// ground/ack lifecycle, and publishes each screened plan on plan/maneuver before it flies.
+// A maneuver is COMPLETED only when the measured attitude (attitude/state) at its end is within the tolerance
+// of the target; otherwise FAILED with the error. The accepted command, its plan and its phase are checkpointed
+// on every change, so a restarted planner resumes streaming the plan at the current tick; if it cannot, it ends
+// the maneuver FAILED(reason) and holds the measured attitude (never a slew back to the initial hold).
 //
-// Topics: in ephemeris/state, ground/command; out attitude/command, plan/maneuver, ground/ack, system/health.
+// Topics: in ephemeris/state, attitude/state, ground/command; out attitude/command, plan/maneuver, ground/ack,
+// system/health.
 #include <atomic>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "bus/ack.hpp"
-#include "bus/bus.hpp"
 #include "bus/convert.hpp"
-#include "bus/event_queue.hpp"
-#include "bus/health.hpp"
-#include "bus/service_log.hpp"
 #include "config/iss_config.hpp"
 #include "gnc_attitudePubSubTypes.h"
 #include "gnc_ephemerisPubSubTypes.h"
@@ -25,54 +23,67 @@
 #include "gnc_planPubSubTypes.h"
 #include "maneuver/executive.hpp"
 #include "maneuver/optimal_planner.hpp"
+#include "runtime/service_runtime.hpp"
 
 namespace gnc::services {
 
 struct AttitudePlannerOptions {
   std::string initial_hold = "+XVV";
-  maneuver::OptimalOptions optimal;  // OPM/TCOPM: solver, screening and start-time rules
+  double completion_tolerance_deg = 0.5;  // measured end attitude vs target for COMPLETED
+  maneuver::OptimalOptions optimal;       // OPM/TCOPM: solver, screening and start-time rules
 };
 
 class AttitudePlannerService {
  public:
-  AttitudePlannerService(bus::Bus& bus, const config::IssConfig& config, const AttitudePlannerOptions& options);
+  AttitudePlannerService(runtime::ServiceRuntime& rt, const config::IssConfig& config, const AttitudePlannerOptions& options);
   int run();
 
  private:
   void on_ephemeris(const gnc::EphemerisState& e);
+  void on_attitude(const gnc::AttitudeState& a);
   void on_ground_command(const gnc::GroundCommand& c);
+  void start(const gnc::EphemerisState& e);
   void handle(const gnc::GroundCommand& c);
+  void handle_hold(const gnc::GroundCommand& c);
+  void handle_abort(const gnc::GroundCommand& c);
   void handle_maneuver(const gnc::GroundCommand& c);
   void start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now);
   void finish_optimal();  // main loop: the worker's outcome, if any
-  void ack(const std::string& id, gnc::AckState state, const std::string& reason = "");
+  void commit(maneuver::Plan plan);
   void publish_plan(const maneuver::Plan& plan);
+  void judge_completion();  // the pending end-of-maneuver verdict, once the measured attitude of its tick is in
+  void fail_and_hold_measured(const std::string& id, const std::string& reason);
+  void save();
+  void restore(const nlohmann::json& state);
 
-  bus::Bus& bus_;
+  runtime::ServiceRuntime& rt_;
   config::IssConfig config_;
   AttitudePlannerOptions options_;
-  bus::ServiceLog log_{"gnc-attitude-planner"};
-  bus::EventQueue events_;
-  bus::HealthCounters counters_;
-  std::unique_ptr<bus::HealthReporter> health_;
   std::unique_ptr<bus::Writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>> command_writer_;
   std::unique_ptr<bus::Writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>> plan_writer_;
-  std::unique_ptr<bus::AckPublisher> acks_;
   std::unique_ptr<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>> ephemeris_reader_;
-  std::unique_ptr<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>> ground_reader_;
+  std::unique_ptr<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>> attitude_reader_;
 
   std::unique_ptr<maneuver::Executive> executive_;
-  double t_now_ = 0.0;
   double dt_s_ = 0.1;
   bus::ScenarioGeometry scenario_;
   std::vector<gnc::GroundCommand> before_first_tick_;
-  std::set<std::string> seen_commands_;
+  std::optional<std::uint64_t> last_tick_;
+  std::optional<gnc::AttitudeCommand> last_command_;
+  std::optional<gnc::AttitudeState> measured_;          // latest attitude/state
+  std::optional<gnc::ManeuverPlan> published_plan_;     // republished by a restarted planner
+  struct PendingVerdict {
+    std::string id;
+    std::uint64_t tick;
+    math::Quat target_q_B_L;
+  };
+  std::optional<PendingVerdict> verdict_;
   std::uint64_t seq_ = 0, plan_seq_ = 0;
 
-  // OPM/TCOPM: solved off the logic lock in worker_ (declared last: destroyed, i.e. cancelled and joined, first).
+  // OPM/TCOPM: solved off the logic thread in worker_ (declared last: destroyed, i.e. cancelled and joined, first).
   std::unique_ptr<maneuver::OptimalPlanner> optimal_;
-  std::atomic<double> sim_now_{0.0};  // t_now_ for the worker
-  maneuver::PlanningWorker worker_{[this] { events_.wake(); }};
+  std::atomic<double> sim_now_{0.0};  // sim time for the worker
+  maneuver::PlanningWorker worker_{[this] { rt_.wake(); }};
 };
 
 }  // namespace gnc::services

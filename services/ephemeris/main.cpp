@@ -1,16 +1,11 @@
-// gnc-ephemeris: the simulation clock and orbit/sun ephemeris of the GN&C bus (DESIGN §3, §7).
-#include <iostream>
-
-#include "bus/bus.hpp"
-#include "bus/service_options.hpp"
-#include "bus/shutdown.hpp"
+// gnc-ephemeris: the simulation clock and orbit/sun ephemeris of the GN&C bus.
 #include "ephemeris_service.hpp"
 
 int main(int argc, char** argv) {
   using namespace gnc;
   CLI::App app{"gnc-ephemeris: clock master publishing ephemeris/state every control tick", "gnc-ephemeris"};
-  bus::ServiceOptions common;
-  bus::add_service_options(app, common);
+  runtime::ServiceOptions common;
+  runtime::add_service_options(app, common);
   services::EphemerisOptions options;
   double beta_deg = 0.0;
   app.add_option("--time-scale", options.time_scale, "0 = lockstep (deterministic), 1 = real time, S = accelerated")
@@ -22,24 +17,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 64))->capture_default_str();
   app.add_option("--start-timeout-s", options.start_timeout_s, "Start ticking after this long even if readers are missing")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
-  app.add_option("--lockstep-timeout-s", options.lockstep_timeout_s, "Wall time a lockstep tick waits for a silent peer")
+  app.add_option("--lockstep-timeout-s", options.lockstep_timeout_s, "Wall time a lockstep tick waits for a silent required peer")
       ->check(CLI::Range(0.1, 600.0))->capture_default_str();
   app.add_option("--thermal-lag-ticks", options.thermal_lag_ticks,
-                 "Lockstep: tick k+1 waits for thermal/status k-N (0: DESIGN §3; 1 takes the monitor off the critical path)")
+                 "Lockstep: tick k+1 waits for thermal/status k-N (0: strict lockstep; 1 takes the monitor off the critical path)")
       ->check(CLI::Range(0, 10))->capture_default_str();
   app.add_option("--duration-s", options.duration_s, "Stop ticking after this sim time (0: never)")->check(CLI::Range(0.0, 1e9));
-  int exit_code = 0;
-  if (!bus::parse_service_args(app, argc, argv, exit_code)) return exit_code;
-  try {
-    const auto config = config::load_config(common.config_path);
+  return runtime::service_main(app, argc, argv, "gnc-ephemeris", common, [&](bus::Bus& bus, const config::IssConfig& config) {
     if (!*rate) options.rate_hz = config.control_rate_hz;
     if (*beta) options.beta_deg = beta_deg;
-    bus::install_shutdown_handlers();
-    bus::Bus bus({common.domain_id, common.profiles_path, "gnc-ephemeris"});
-    services::EphemerisService service(bus, config, options);
+    runtime::ServiceRuntime rt(bus, "gnc-ephemeris", common);
+    services::EphemerisService service(rt, config, options);
     return service.run();
-  } catch (const std::exception& e) {
-    std::cerr << "gnc-ephemeris: error: " << e.what() << '\n';
-    return 2;
-  }
+  });
 }

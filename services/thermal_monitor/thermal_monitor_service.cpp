@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "bus/convert.hpp"
-#include "bus/shutdown.hpp"
+#include "thermal/alarm_tracker_snapshot.hpp"
+#include "thermal/ssv_stream_snapshot.hpp"
 
 namespace gnc::services {
 namespace {
@@ -19,60 +20,51 @@ gnc::AlarmState to_wire(thermal::AlarmState s) {
   return gnc::ALARM_RAISED;
 }
 
-// Ticks older than this are dropped if their partner never arrives (a restart, a lost peer).
-constexpr std::uint64_t kPairingHorizonTicks = 200;
+const char* state_name(thermal::AlarmState s) {
+  return s == thermal::AlarmState::kRaised ? "RAISED" : s == thermal::AlarmState::kCleared ? "CLEARED" : "ACKNOWLEDGED";
+}
+
+// The window and dwell state is large (a 20-min window at 10 Hz): saved at most once a wall second, plus on
+// every alarm change (alarms must never be lost).
+constexpr auto kSavePeriod = std::chrono::seconds(1);
 
 }  // namespace
 
-ThermalMonitorService::ThermalMonitorService(bus::Bus& bus, const config::IssConfig& config)
-    : bus_(bus), thresholds_(config.thermal), monitor_(config.thermal), alarms_(config.thermal) {
-  health_ = std::make_unique<bus::HealthReporter>(bus_, "gnc-thermal-monitor");
-  status_writer_ = std::make_unique<bus::Writer<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>>(bus_, bus::kThermalStatus);
-  alarm_writer_ = std::make_unique<bus::Writer<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>>(bus_, bus::kThermalAlarm);
-  acks_ = std::make_unique<bus::AckPublisher>(bus_, "gnc-thermal-monitor");
-  ephemeris_reader_ = std::make_unique<bus::Reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>>(
-      bus_, bus::kEphemerisState, [this](const gnc::EphemerisState& e, const auto&) { events_.post([this, e] { on_ephemeris(e); }); });
-  attitude_reader_ = std::make_unique<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>>(
-      bus_, bus::kAttitudeState, [this](const gnc::AttitudeState& a, const auto&) { events_.post([this, a] { on_attitude(a); }); });
-  plan_reader_ = std::make_unique<bus::Reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>>(
-      bus_, bus::kPlanManeuver, [this](const gnc::ManeuverPlan& p, const auto&) { events_.post([this, p] { on_plan(p); }); });
-  ground_reader_ = std::make_unique<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(
-      bus_, bus::kGroundCommand, [this](const gnc::GroundCommand& c, const auto&) { events_.post([this, c] { on_ground_command(c); }); });
+ThermalMonitorService::ThermalMonitorService(runtime::ServiceRuntime& rt, const config::IssConfig& config)
+    : rt_(rt), config_(config), thresholds_(config.thermal), monitor_(config.thermal), alarms_(config.thermal) {
+  if (const auto& saved = rt_.restored_state()) restore(*saved);
+  status_writer_ = rt_.writer<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>(bus::kThermalStatus);
+  alarm_writer_ = rt_.writer<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>(bus::kThermalAlarm);
+  ephemeris_reader_ = rt_.reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>(bus::kEphemerisState, [this](const gnc::EphemerisState& e) {
+    ++rt_.counters().samples_in;
+    on_pairs(pairing_.push_a(e.header().stamp().tick(), e));
+  });
+  attitude_reader_ = rt_.reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>(bus::kAttitudeState, [this](const gnc::AttitudeState& a) {
+    ++rt_.counters().samples_in;
+    on_pairs(pairing_.push_b(a.header().stamp().tick(), a));
+  });
+  plan_reader_ = rt_.reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>(bus::kPlanManeuver, [this](const gnc::ManeuverPlan& p) { on_plan(p); });
+  rt_.on_ground_commands({gnc::GROUND_ACK_ALARM}, [this](const gnc::GroundCommand& c) { on_ground_command(c); });
+  // A restarted monitor republishes every alarm it knows (the transient-local history died with its writer).
+  for (const auto& [id, alarm] : alarms_.alarms()) publish(alarm, rt_.sim_time());
 }
 
-void ThermalMonitorService::on_ephemeris(const gnc::EphemerisState& e) {
-  ++counters_.samples_in;
-  ephemeris_by_tick_[e.header().stamp().tick()] = e;
-  process_ready_ticks();
-}
-
-void ThermalMonitorService::on_attitude(const gnc::AttitudeState& a) {
-  ++counters_.samples_in;
-  attitude_by_tick_[a.header().stamp().tick()] = a;
-  process_ready_ticks();
-}
-
-void ThermalMonitorService::process_ready_ticks() {
-  while (!ephemeris_by_tick_.empty() && !attitude_by_tick_.empty()) {
-    const auto e = ephemeris_by_tick_.begin();
-    const auto a = attitude_by_tick_.begin();
-    if (e->first == a->first) {
-      process(e->second, a->second);
-      ephemeris_by_tick_.erase(e);
-      attitude_by_tick_.erase(a);
-    } else if (e->first < a->first) {
-      // No attitude will come for this tick any more only if a later one already has; keep it briefly otherwise.
-      if (a->first - e->first > kPairingHorizonTicks || attitude_by_tick_.size() > 1) ephemeris_by_tick_.erase(e); else break;
-    } else {
-      if (e->first - a->first > kPairingHorizonTicks || ephemeris_by_tick_.size() > 1) attitude_by_tick_.erase(a); else break;
+void ThermalMonitorService::on_pairs(const std::vector<Pairing::Pair>& pairs) {
+  for (const auto& p : pairs) {
+    if (p.skipped_before > 0 && have_context_) {
+      missed_ticks_ += p.skipped_before;
+      rt_.log().warn(std::to_string(p.skipped_before) + " ticks missed before tick " + std::to_string(p.tick) +
+                     ": SSV metrics continue across the gap (rebuilt)");
+      rebuilt_ = true;
     }
+    process(p.a, p.b);
   }
 }
 
 void ThermalMonitorService::publish(const thermal::Alarm& alarm, double t_s) {
   gnc::SsvAlarm m;
   m.alarm_id(bus::bounded(alarm.id, 64, "alarm_id"));
-  m.header(bus::make_header("gnc-thermal-monitor", ++alarm_seq_, t_s, 0));
+  m.header(bus::make_header(rt_.name(), ++alarm_seq_, t_s, 0));
   m.kind(to_wire(alarm.kind));
   m.state(to_wire(alarm.state));
   m.predicted(alarm.predicted);
@@ -86,30 +78,35 @@ void ThermalMonitorService::publish(const thermal::Alarm& alarm, double t_s) {
   m.threshold(alarm.threshold);
   m.direction_B(bus::to_wire(alarm.direction_B));
   m.message(alarm.message.substr(0, 160));
-  alarm_writer_->write(m);
-  const char* state = alarm.state == thermal::AlarmState::kRaised ? "RAISED" : alarm.state == thermal::AlarmState::kCleared ? "CLEARED" : "ACKNOWLEDGED";
-  log_.info(std::string(alarm.predicted ? "predicted alarm " : "alarm ") + alarm.id + " " + state + ": " + alarm.message);
+  if (!alarm_writer_->write(m)) ++rt_.counters().errors;
+  rt_.log().info(std::string(alarm.predicted ? "predicted alarm " : "alarm ") + alarm.id + " " + state_name(alarm.state) + ": " + alarm.message);
+  dirty_ = true;
 }
 
 void ThermalMonitorService::process(const gnc::EphemerisState& e, const gnc::AttitudeState& a) {
   const double t = e.header().stamp().t_s();
-  t_now_ = t;
-  log_.set_sim_time(t);
-  ++counters_.ticks;
+  rt_.set_sim_time(t);
+  last_tick_ = e.header().stamp().tick();
+  ++rt_.counters().ticks;
+  std::size_t changed = 0;
+  const auto emit = [&](const std::vector<thermal::Alarm>& list) {
+    for (const auto& alarm : list) publish(alarm, t);
+    changed += list.size();
+  };
   const std::string context = a.command_id().to_string();
   if (!have_context_ || context != maneuver_id_) {
-    // A new maneuver or hold: dwell is accumulated from its start (DESIGN §6 item 3).
-    for (const auto& alarm : alarms_.on_maneuver_change(t)) publish(alarm, t);
+    // A new maneuver or hold: dwell is accumulated from its start.
+    emit(alarms_.on_maneuver_change(t));
     monitor_.reset();
     maneuver_id_ = context;
     have_context_ = true;
     min_window_avg_ = -1.0;
+    missed_ticks_ = 0;
+    rebuilt_ = false;
   }
-  const math::Quat q_B_I = bus::from_wire(a.q_B_I());
-  const math::Vec3 sun_I = bus::from_wire(e.sun_I());
   if (!bus::is_valid_unit(a.q_B_I()) || !bus::is_finite(e.sun_I())) {
-    ++counters_.errors;
-    log_.warn("tick " + std::to_string(e.header().stamp().tick()) + ": invalid attitude or sun vector, sample skipped");
+    ++rt_.counters().errors;
+    rt_.log().warn("tick " + std::to_string(last_tick_) + ": invalid attitude or sun vector, sample skipped");
     return;
   }
   gnc::ThermalStatus status;
@@ -118,9 +115,9 @@ void ThermalMonitorService::process(const gnc::EphemerisState& e, const gnc::Att
   status.window_start_t_s(0.0);
   status.window_avg_rate_deg_per_min(0.0);
   try {
-    const auto sample = thermal::make_sun_sample(t, q_B_I, sun_I, e.sunlit());
+    const auto sample = thermal::make_sun_sample(t, bus::from_wire(a.q_B_I()), bus::from_wire(e.sun_I()), e.sunlit());
     for (const auto& done : monitor_.push(sample)) {
-      for (const auto& alarm : alarms_.on_window(t, done.t_start_s, done.avg_rate_deg_per_min, maneuver_id_)) publish(alarm, t);
+      emit(alarms_.on_window(t, done.t_start_s, done.avg_rate_deg_per_min, maneuver_id_));
       status.window_defined(done.avg_rate_deg_per_min.has_value());
       status.window_start_t_s(done.t_start_s);
       status.window_avg_rate_deg_per_min(done.avg_rate_deg_per_min.value_or(0.0));
@@ -129,12 +126,12 @@ void ThermalMonitorService::process(const gnc::EphemerisState& e, const gnc::Att
     }
     status.sun_B(bus::to_wire(sample.sun_B));
   } catch (const std::invalid_argument& err) {
-    ++counters_.errors;
-    log_.warn(std::string("sample rejected: ") + err.what());
+    ++rt_.counters().errors;
+    rt_.log().warn(std::string("sample rejected: ") + err.what());
   }
   const thermal::SsvReport r = monitor_.report();
-  for (const auto& alarm : alarms_.on_dwell(t, r.max_cone_dwell_min, r.max_cone_dwell_dir_B, maneuver_id_)) publish(alarm, t);
-  status.header(bus::make_header("gnc-thermal-monitor", ++seq_, t, e.header().stamp().tick()));
+  emit(alarms_.on_dwell(t, r.max_cone_dwell_min, r.max_cone_dwell_dir_B, maneuver_id_));
+  status.header(bus::make_header(rt_.name(), ++seq_, t, last_tick_));
   status.sunlit(e.sunlit());
   status.sun_rate_deg_per_min(monitor_.last_sun_rate_deg_per_min().value_or(0.0));
   status.min_window_avg_rate_deg_per_min(min_window_avg_);
@@ -144,48 +141,93 @@ void ThermalMonitorService::process(const gnc::EphemerisState& e, const gnc::Att
   status.rate_ssv(r.rate_ssv);
   status.dwell_ssv(r.dwell_ssv);
   status.active_alarms(static_cast<std::uint32_t>(alarms_.active_count()));
-  if (status_writer_->write(status)) ++counters_.samples_out; else ++counters_.errors;
+  status.missed_ticks(missed_ticks_);
+  status.rebuilt(rebuilt_);
+  if (changed > 0) save();  // alarms are never lost: saved before the status that counts them goes out
+  if (status_writer_->write(status)) ++rt_.counters().samples_out; else ++rt_.counters().errors;
 }
 
 void ThermalMonitorService::on_plan(const gnc::ManeuverPlan& p) {
   const std::string id = p.plan_id().to_string();
-  for (const auto& alarm : alarms_.on_prediction(t_now_, id, p.rate_ssv(), p.min_sunlit_avg_rate_deg_per_min(), p.dwell_ssv(),
+  for (const auto& alarm : alarms_.on_prediction(rt_.sim_time(), id, p.rate_ssv(), p.min_sunlit_avg_rate_deg_per_min(), p.dwell_ssv(),
                                                  p.max_cone_dwell_min()))
-    publish(alarm, t_now_);
-}
-
-void ThermalMonitorService::ack(const std::string& id, gnc::AckState state, const std::string& reason) {
-  acks_->publish(id, state, t_now_, reason);
+    publish(alarm, rt_.sim_time());
+  save();
 }
 
 void ThermalMonitorService::on_ground_command(const gnc::GroundCommand& c) {
-  if (c.kind() != gnc::GROUND_ACK_ALARM) return;
   const std::string id = c.command_id().to_string();
-  if (id.empty() || !seen_commands_.insert(id).second) return;
-  ack(id, gnc::ACK_RECEIVED);
   try {
     std::vector<thermal::Alarm> acked;
-    if (c.ack_all()) acked = alarms_.acknowledge_all(t_now_);
-    else acked.push_back(alarms_.acknowledge(c.alarm_id().to_string(), t_now_));
-    ++counters_.commands_accepted;
-    ack(id, gnc::ACK_ACCEPTED);
-    for (const auto& alarm : acked) publish(alarm, t_now_);
-    ack(id, gnc::ACK_COMPLETED, std::to_string(acked.size()) + " alarm(s) acknowledged");
+    if (c.ack_all()) acked = alarms_.acknowledge_all(rt_.sim_time());
+    else acked.push_back(alarms_.acknowledge(c.alarm_id().to_string(), rt_.sim_time()));
+    ++rt_.counters().commands_accepted;
+    rt_.ack(id, gnc::ACK_ACCEPTED);
+    for (const auto& alarm : acked) publish(alarm, rt_.sim_time());
+    save();
+    rt_.ack(id, gnc::ACK_COMPLETED, std::to_string(acked.size()) + " alarm(s) acknowledged");
   } catch (const std::invalid_argument& e) {
-    ++counters_.commands_rejected;
-    ack(id, gnc::ACK_REJECTED, e.what());
+    ++rt_.counters().commands_rejected;
+    rt_.ack(id, gnc::ACK_REJECTED, e.what());
+  }
+}
+
+void ThermalMonitorService::save() {
+  nlohmann::json s{{"alarms", thermal::snapshot(alarms_)},
+                   {"monitor", thermal::snapshot(monitor_)},
+                   {"maneuver_id", maneuver_id_},
+                   {"have_context", have_context_},
+                   {"last_tick", last_tick_},
+                   {"missed_ticks", missed_ticks_},
+                   {"rebuilt", rebuilt_},
+                   {"min_window_avg", min_window_avg_},
+                   {"t_s", rt_.sim_time()},
+                   {"seq", seq_},
+                   {"alarm_seq", alarm_seq_}};
+  rt_.checkpoint(std::move(s));
+  dirty_ = false;
+  last_save_ = std::chrono::steady_clock::now();
+}
+
+void ThermalMonitorService::restore(const nlohmann::json& s) {
+  try {
+    thermal::AlarmTracker alarms(config_.thermal);
+    thermal::restore(alarms, s.at("alarms"));
+    thermal::SsvMonitor monitor(config_.thermal);
+    thermal::restore(monitor, s.at("monitor"));
+    alarms_ = std::move(alarms);
+    monitor_ = std::move(monitor);
+    maneuver_id_ = s.at("maneuver_id").get<std::string>();
+    have_context_ = s.at("have_context").get<bool>();
+    last_tick_ = s.at("last_tick").get<std::uint64_t>();
+    missed_ticks_ = s.at("missed_ticks").get<std::uint64_t>();
+    rebuilt_ = s.at("rebuilt").get<bool>();
+    min_window_avg_ = s.at("min_window_avg").get<double>();
+    seq_ = s.at("seq").get<std::uint64_t>();
+    alarm_seq_ = s.at("alarm_seq").get<std::uint64_t>();
+    rt_.set_sim_time(s.at("t_s").get<double>());
+    if (have_context_) pairing_.resume_after(last_tick_);
+    rt_.counters().restored = true;
+    rt_.log().info("resumed after tick " + std::to_string(last_tick_) + " with " + std::to_string(alarms_.alarms().size()) + " alarm(s)");
+  } catch (const std::exception& err) {
+    ++rt_.counters().errors;
+    rt_.log().error(std::string("checkpoint unusable (") + err.what() + "); starting with no alarms and empty windows");
   }
 }
 
 int ThermalMonitorService::run() {
-  log_.info("domain " + std::to_string(bus_.domain_id()) + ", cone " + std::to_string(thresholds_.cone_half_angle_deg) +
-            " deg, window " + std::to_string(thresholds_.window_min) + " min");
-  while (!bus::shutdown_requested()) {
-    events_.run_for(std::chrono::milliseconds(20));
-    health_->update("RUNNING", t_now_, counters_, maneuver_id_.empty() ? "idle" : "monitoring " + maneuver_id_);
-  }
-  log_.info("shutting down");
-  return 0;
+  rt_.log().info("domain " + std::to_string(rt_.bus().domain_id()) + ", cone " + std::to_string(thresholds_.cone_half_angle_deg) +
+                 " deg, window " + std::to_string(thresholds_.window_min) + " min");
+  runtime::ServiceRuntime::Loop loop;
+  loop.after_events = [this] {
+    if (have_context_ && std::chrono::steady_clock::now() - last_save_ >= kSavePeriod) save();
+  };
+  loop.detail = [this] {
+    std::string d = maneuver_id_.empty() ? std::string("idle") : "monitoring " + maneuver_id_;
+    if (rebuilt_) d += "; rebuilt across " + std::to_string(missed_ticks_) + " missed ticks";
+    return d;
+  };
+  return rt_.run(loop);
 }
 
 }  // namespace gnc::services

@@ -1,10 +1,10 @@
-#include "bus/health.hpp"
+#include "runtime/health.hpp"
 
 #include "bus/convert.hpp"
 
-namespace gnc::bus {
+namespace gnc::runtime {
 
-HealthReporter::HealthReporter(Bus& bus, std::string service) : writer_(bus, kSystemHealth), service_(std::move(service)) {}
+HealthReporter::HealthReporter(bus::Bus& bus, std::string service) : writer_(bus, bus::kSystemHealth), service_(std::move(service)) {}
 
 void HealthReporter::update(const std::string& state, double last_tick_t_s, const HealthCounters& c,
                             const std::string& detail, bool force) {
@@ -12,9 +12,9 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   if (!force && now - last_ < std::chrono::seconds(1)) return;
   last_ = now;
   gnc::ServiceHealth h;
-  h.service(bounded(service_, 32, "service"));
-  h.header(make_header(service_, ++seq_, last_tick_t_s, c.ticks));
-  h.state(bounded(state, 16, "state"));
+  h.service(bus::bounded(service_, 32, "service"));
+  h.header(bus::make_header(service_, ++seq_, last_tick_t_s, c.ticks));
+  h.state(bus::bounded(state, 16, "state"));
   h.last_tick_t_s(last_tick_t_s);
   h.ticks(c.ticks);
   h.samples_in(c.samples_in);
@@ -22,8 +22,12 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.commands_accepted(c.commands_accepted);
   h.commands_rejected(c.commands_rejected);
   h.errors(c.errors);
+  h.deadline_misses(c.deadline_misses);
+  h.events_dropped(c.events_dropped);
+  h.duplicates_ignored(c.duplicates_ignored);
+  h.restored(c.restored);
   h.detail(detail.substr(0, 160));
   writer_.write(h);
 }
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

@@ -1,5 +1,6 @@
 #pragma once
-// system/health at 1 Hz wall time (DESIGN §2). Liveliness on the writer lets readers see a dead service.
+// system/health at 1 Hz wall time. Its writer's liveliness (MANUAL_BY_PARTICIPANT, asserted by the logic loop)
+// lets readers see a dead or hung service within the 1-s lease.
 #include <chrono>
 #include <string>
 
@@ -7,7 +8,7 @@
 #include "gnc_health.h"
 #include "gnc_healthPubSubTypes.h"
 
-namespace gnc::bus {
+namespace gnc::runtime {
 
 struct HealthCounters {
   std::uint64_t ticks = 0;
@@ -16,20 +17,24 @@ struct HealthCounters {
   std::uint64_t commands_accepted = 0;
   std::uint64_t commands_rejected = 0;
   std::uint64_t errors = 0;
+  std::uint64_t deadline_misses = 0;     // requested-deadline misses of the service's readers
+  std::uint64_t events_dropped = 0;      // work refused by the full event queue
+  std::uint64_t duplicates_ignored = 0;  // ground commands whose id was seen before
+  bool restored = false;                 // started from a checkpoint
 };
 
 class HealthReporter {
  public:
-  HealthReporter(Bus& bus, std::string service);
+  HealthReporter(bus::Bus& bus, std::string service);
   // Publishes when a second of wall time has passed since the last report (or `force`).
   void update(const std::string& state, double last_tick_t_s, const HealthCounters& counters, const std::string& detail,
               bool force = false);
 
  private:
-  Writer<gnc::ServiceHealth, gnc::ServiceHealthPubSubType> writer_;
+  bus::Writer<gnc::ServiceHealth, gnc::ServiceHealthPubSubType> writer_;
   std::string service_;
   std::uint64_t seq_ = 0;
   std::chrono::steady_clock::time_point last_{};
 };
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

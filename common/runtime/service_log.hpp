@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace gnc::bus {
+namespace gnc::runtime {
 
 class ServiceLog {
  public:
@@ -20,4 +20,4 @@ class ServiceLog {
   bool has_time_ = false;
 };
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

@@ -1,9 +1,9 @@
-#include "bus/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 
 #include <atomic>
 #include <csignal>
 
-namespace gnc::bus {
+namespace gnc::runtime {
 namespace {
 std::atomic<bool> g_shutdown{false};
 extern "C" void on_signal(int) { g_shutdown.store(true); }
@@ -21,4 +21,4 @@ void install_shutdown_handlers() {
 bool shutdown_requested() { return g_shutdown.load(); }
 void request_shutdown() { g_shutdown.store(true); }
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

@@ -1,9 +1,9 @@
-#include "bus/service_log.hpp"
+#include "runtime/service_log.hpp"
 
 #include <cstdio>
 #include <mutex>
 
-namespace gnc::bus {
+namespace gnc::runtime {
 namespace {
 std::mutex g_log_mutex;
 }
@@ -21,4 +21,4 @@ void ServiceLog::info(std::string_view m) const { emit("", m); }
 void ServiceLog::warn(std::string_view m) const { emit("WARNING ", m); }
 void ServiceLog::error(std::string_view m) const { emit("ERROR ", m); }
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

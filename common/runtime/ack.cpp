@@ -1,17 +1,17 @@
-#include "bus/ack.hpp"
+#include "runtime/ack.hpp"
 
 #include "bus/convert.hpp"
 
 #include <iostream>
 
-namespace gnc::bus {
+namespace gnc::runtime {
 
-AckPublisher::AckPublisher(Bus& bus, std::string service) : writer_(bus, kGroundAck), service_(std::move(service)) {}
+AckPublisher::AckPublisher(bus::Bus& bus, std::string service) : writer_(bus, bus::kGroundAck), service_(std::move(service)) {}
 
 void AckPublisher::publish(const std::string& command_id, gnc::AckState state, double t_s, const std::string& reason) {
   gnc::CommandAck a;
   a.command_id(command_id.substr(0, 48));
-  a.header(make_header(service_, ++seq_, t_s, 0));
+  a.header(bus::make_header(service_, ++seq_, t_s, 0));
   a.state(state);
   a.reason(reason.substr(0, 200));
   // An ack that cannot be written leaves the ground waiting: say so where the operator's logs are.
@@ -19,4 +19,4 @@ void AckPublisher::publish(const std::string& command_id, gnc::AckState state, d
     std::cerr << service_ << ": ERROR: could not write ground/ack for " << command_id << " (DDS write failed)" << std::endl;
 }
 
-}  // namespace gnc::bus
+}  // namespace gnc::runtime

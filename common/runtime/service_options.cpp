@@ -1,0 +1,60 @@
+#include "runtime/service_options.hpp"
+
+#include <iostream>
+
+#include "runtime/shutdown.hpp"
+#include "runtime/topology.hpp"
+
+namespace gnc::runtime {
+
+void add_service_options(CLI::App& app, ServiceOptions& o) {
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 200))->capture_default_str();
+  app.add_option("--config", o.config_path, "Mission parameter file (JSON)")->capture_default_str();
+  app.add_option("--dds-profiles", o.profiles_path, "Fast DDS XML profiles (default: $GNC_DDS_PROFILES or deploy/dds/profiles.xml)");
+  app.add_option("--state-dir", o.state_dir,
+                 "Directory of this service's checkpoint: restored at start, so a restart resumes (default: none, nothing persists)");
+  app.add_option("--topology", o.topology_path, "Topology file: who reads and writes what (default: $GNC_TOPOLOGY or deploy/graph/topology.json)");
+  app.add_option("--event-queue", o.event_queue_capacity, "Capacity of the logic thread's event queue (work beyond it is dropped and counted)")
+      ->check(CLI::Range(16, 1 << 20))->capture_default_str();
+}
+
+bool parse_service_args(CLI::App& app, int argc, char** argv, int& exit_code) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    exit_code = app.exit(e);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << app.get_name() << ": error: " << e.what() << " (see --help)\n";
+    exit_code = 2;
+    return false;
+  }
+  return true;
+}
+
+int service_main(CLI::App& app, int argc, char** argv, const std::string& service, ServiceOptions& options,
+                 const std::function<int(bus::Bus&, const config::IssConfig&)>& run) {
+  int exit_code = 0;
+  if (!parse_service_args(app, argc, argv, exit_code)) return exit_code;
+  if (options.topology_path.empty()) options.topology_path = default_topology_path();
+  try {
+    const auto config = config::load_config(options.config_path);
+    install_shutdown_handlers();
+    bus::Bus bus({options.domain_id, options.profiles_path, service});
+    return run(bus, config);
+  } catch (const config::ConfigError& e) {
+    std::cerr << service << ": configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const TopologyError& e) {
+    std::cerr << service << ": topology error: " << e.what() << '\n';
+    return 2;
+  } catch (const StartupError& e) {
+    std::cerr << service << ": invalid option: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << service << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace gnc::runtime

@@ -1,0 +1,129 @@
+#include "runtime/service_runtime.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "runtime/shutdown.hpp"
+
+namespace gnc::runtime {
+namespace {
+
+constexpr int kCheckpointVersion = 1;
+// The logic loop proves it is alive this often; the liveliness lease (deploy/dds/profiles.xml) is 1 s.
+constexpr auto kAssertPeriod = std::chrono::milliseconds(100);
+
+}  // namespace
+
+ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const ServiceOptions& options)
+    : bus_(bus), service_(std::move(service)), log_(service_), events_(options.event_queue_capacity) {
+  topology_ = load_topology(options.topology_path).of(service_);
+  declare(bus::kSystemHealth, false);
+  health_ = std::make_unique<HealthReporter>(bus_, service_);
+  if (options.state_dir.empty()) {
+    log_.warn("no --state-dir: state is not persisted, a restart starts from scratch");
+    return;
+  }
+  std::filesystem::create_directories(options.state_dir);
+  checkpoint_file_ = std::make_unique<persist::CheckpointFile>(
+      persist::CheckpointOptions{options.state_dir, service_ + ".checkpoint", "gnc-service-checkpoint/" + service_, kCheckpointVersion,
+                                 persist::FsyncPolicy::kAtMostEvery, std::chrono::seconds(1)});
+  if (auto doc = checkpoint_file_->load()) {
+    seen_ = persist::CommandDedupe::from_json(doc->at("seen_commands"));
+    restored_ = doc->at("state");
+    last_state_ = *restored_;
+    log_.info("restored from checkpoint (" + std::to_string(seen_.size()) + " command ids seen)");
+  } else if (!checkpoint_file_->last_error().empty()) {
+    log_.warn("checkpoint not restored: " + checkpoint_file_->last_error() + "; starting from scratch");
+  }
+}
+
+void ServiceRuntime::declare(const bus::TopicSpec& spec, bool read) {
+  const std::string topic(spec.name);
+  const auto& declared = read ? topology_.reads : topology_.writes;
+  if (!declared.count(topic))
+    throw TopologyError(service_ + " " + (read ? "reads " : "writes ") + topic + " but the topology file does not say so");
+  (read ? created_reads_ : created_writes_).insert(topic);
+}
+
+void ServiceRuntime::verify_endpoints() const {
+  for (const auto& t : topology_.reads)
+    if (!created_reads_.count(t)) throw TopologyError("topology says " + service_ + " reads " + t + " but it has no such reader");
+  for (const auto& t : topology_.writes)
+    if (!created_writes_.count(t)) throw TopologyError("topology says " + service_ + " writes " + t + " but it has no such writer");
+}
+
+bool ServiceRuntime::post(std::function<void()> work) {
+  if (events_.post(std::move(work))) return true;
+  if (events_.dropped() % 1000 == 1)
+    log_.error("event queue full (" + std::to_string(events_.capacity()) + "): " + std::to_string(events_.dropped()) +
+               " samples dropped so far (counted on health)");
+  return false;
+}
+
+void ServiceRuntime::on_ground_commands(std::set<gnc::GroundCommandKind> kinds, std::function<void(const gnc::GroundCommand&)> handler) {
+  command_kinds_ = std::move(kinds);
+  command_handler_ = std::move(handler);
+  declare(bus::kGroundAck, false);
+  acks_ = std::make_unique<AckPublisher>(bus_, service_);
+  command_reader_ = reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>(
+      bus::kGroundCommand, [this](const gnc::GroundCommand& c) { on_ground_command(c); });
+}
+
+void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
+  if (!command_kinds_.count(c.kind())) return;
+  const std::string id = c.command_id().to_string();
+  if (id.empty()) return;
+  if (!seen_.first_time(id)) {
+    ++duplicates_;
+    log_.info("duplicate command " + id + " ignored");
+    return;
+  }
+  ack(id, gnc::ACK_RECEIVED);
+  command_handler_(c);
+  save();  // the id is remembered with whatever the handler changed (it may have checkpointed already)
+}
+
+void ServiceRuntime::ack(const std::string& command_id, gnc::AckState state, const std::string& reason) {
+  if (!acks_) throw std::logic_error(service_ + ": ack without on_ground_commands()");
+  acks_->publish(command_id, state, t_s_, reason);
+  if (state == gnc::ACK_REJECTED || state == gnc::ACK_FAILED)
+    log_.warn(command_id + (state == gnc::ACK_REJECTED ? " rejected: " : " failed: ") + reason);
+}
+
+void ServiceRuntime::checkpoint(nlohmann::json service_state) {
+  last_state_ = std::move(service_state);
+  save();
+}
+
+void ServiceRuntime::save() {
+  if (!checkpoint_file_) return;
+  if (!checkpoint_file_->save({{"state", last_state_}, {"seen_commands", seen_.to_json()}})) {
+    ++counters_.errors;
+    log_.error("checkpoint not saved: " + checkpoint_file_->last_error());
+  }
+}
+
+int ServiceRuntime::run(const Loop& loop) {
+  verify_endpoints();
+  while (!shutdown_requested()) {
+    const auto wait = loop.wait ? loop.wait() : std::chrono::milliseconds(20);
+    events_.run_for(wait);
+    if (loop.after_events) loop.after_events();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_assert_ >= kAssertPeriod) {
+      // MANUAL_BY_PARTICIPANT liveliness: only this loop vouches for the service (DDS threads do not).
+      bus_.participant()->assert_liveliness();
+      last_assert_ = now;
+    }
+    counters_.events_dropped = events_.dropped();
+    counters_.duplicates_ignored = duplicates_;
+    std::uint64_t misses = 0;
+    for (const auto& source : deadline_sources_) misses += source();
+    counters_.deadline_misses = misses;
+    health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_, loop.detail ? loop.detail() : "");
+  }
+  log_.info("shutting down");
+  return 0;
+}
+
+}  // namespace gnc::runtime

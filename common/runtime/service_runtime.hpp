@@ -1,0 +1,164 @@
+#pragma once
+// The one service runtime every GN&C service is a thin shell over: its endpoints (checked against the topology
+// file), one logic thread fed by a bounded event queue, ground commands with the ack lifecycle and bounded,
+// persistent de-duplication, a checkpoint restored before the first tick is answered, liveliness asserted by
+// the logic loop (a hung loop is LOST within the 1-s lease), health with deadline and drop counters, and the
+// run loop. A service keeps only its handlers.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bus/bus.hpp"
+#include "gnc_groundPubSubTypes.h"
+#include "persist/checkpoint_file.hpp"
+#include "persist/command_dedupe.hpp"
+#include "runtime/ack.hpp"
+#include "runtime/event_queue.hpp"
+#include "runtime/health.hpp"
+#include "runtime/service_log.hpp"
+#include "runtime/service_options.hpp"
+#include "runtime/topology.hpp"
+
+namespace gnc::runtime {
+
+class ServiceRuntime {
+ public:
+  // Loads the topology entry of `service` and the checkpoint in options.state_dir (if any). Throws
+  // TopologyError for a service missing from the topology.
+  ServiceRuntime(bus::Bus& bus, std::string service, const ServiceOptions& options);
+  ServiceRuntime(const ServiceRuntime&) = delete;
+  ServiceRuntime& operator=(const ServiceRuntime&) = delete;
+
+  const std::string& name() const { return service_; }
+  bus::Bus& bus() { return bus_; }
+  ServiceLog& log() { return log_; }
+  HealthCounters& counters() { return counters_; }
+  const ParticipantTopology& topology() const { return topology_; }
+
+  // Endpoints. Each must be declared for this service in the topology file (else TopologyError). Reader
+  // callbacks run on the logic thread, in arrival order.
+  template <typename T, typename PubSubType>
+  std::unique_ptr<bus::Writer<T, PubSubType>> writer(const bus::TopicSpec& spec) {
+    declare(spec, false);
+    return std::make_unique<bus::Writer<T, PubSubType>>(bus_, spec);
+  }
+  template <typename T, typename PubSubType>
+  std::unique_ptr<bus::Reader<T, PubSubType>> reader(const bus::TopicSpec& spec, std::function<void(const T&)> on_sample,
+                                                     std::function<void(const bus::LivelinessChange&)> on_liveliness = {}) {
+    declare(spec, true);
+    typename bus::Reader<T, PubSubType>::OnLiveliness live;
+    if (on_liveliness) live = [this, f = std::move(on_liveliness)](const bus::LivelinessChange& c) { post([f, c] { f(c); }); };
+    auto r = std::make_unique<bus::Reader<T, PubSubType>>(
+        bus_, spec, [this, f = std::move(on_sample)](const T& s, const auto&) { post([f, s] { f(s); }); }, std::move(live));
+    deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
+    return r;
+  }
+
+  // A reader that hands the logic thread only the newest sample (older ones still waiting are superseded):
+  // for a consumer that must answer the present, not replay a backlog (a restarted planner's history burst).
+  template <typename T, typename PubSubType>
+  std::unique_ptr<bus::Reader<T, PubSubType>> latest_reader(const bus::TopicSpec& spec, std::function<void(const T&)> on_sample) {
+    declare(spec, true);
+    struct Mailbox {
+      std::mutex mutex;
+      std::optional<T> latest;
+      bool posted = false;
+    };
+    auto box = std::make_shared<Mailbox>();
+    auto drain = [box, f = std::move(on_sample)] {
+      std::optional<T> sample;
+      {
+        std::lock_guard lock(box->mutex);
+        sample.swap(box->latest);
+        box->posted = false;
+      }
+      if (sample) f(*sample);
+    };
+    auto r = std::make_unique<bus::Reader<T, PubSubType>>(bus_, spec, [this, box, drain](const T& s, const auto&) {
+      bool post_now = false;
+      {
+        std::lock_guard lock(box->mutex);
+        box->latest = s;
+        post_now = !box->posted;
+        box->posted = true;
+      }
+      if (post_now && !post(drain)) {
+        std::lock_guard lock(box->mutex);
+        box->posted = false;  // refused: the next sample tries again
+      }
+    });
+    deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
+    return r;
+  }
+
+  // Ground commands of these kinds (others are other services' business and ignored). Each new id is acked
+  // RECEIVED and handed to `handler`; an id seen before (also before a restart) is ignored. Creates the
+  // ground/command reader and the ground/ack writer.
+  void on_ground_commands(std::set<gnc::GroundCommandKind> kinds, std::function<void(const gnc::GroundCommand&)> handler);
+  // Publishes one ack lifecycle state at the current sim time.
+  void ack(const std::string& command_id, gnc::AckState state, const std::string& reason = "");
+
+  // Sim time for logs, acks and health.
+  void set_sim_time(double t_s) { t_s_ = t_s; log_.set_sim_time(t_s); }
+  double sim_time() const { return t_s_; }
+
+  // The service part of the checkpoint found at start, if any (restored before the first tick is answered).
+  const std::optional<nlohmann::json>& restored_state() const { return restored_; }
+  bool restored() const { return restored_.has_value(); }
+  // Saves `service_state` with the seen command ids (atomic: a crash leaves the previous checkpoint). A service
+  // calls it whenever what it must not lose changed; no-op without --state-dir.
+  void checkpoint(nlohmann::json service_state);
+
+  // Hands work to the logic thread (bounded; refused work is counted and reported).
+  bool post(std::function<void()> work);
+  void wake() { events_.wake(); }
+
+  struct Loop {
+    std::function<void()> after_events;   // after each batch of events (timers, worker hand-over)
+    std::function<std::string()> state;   // health state: RUNNING (default) | DEGRADED | ...
+    std::function<std::string()> detail;  // health detail line
+    std::function<std::chrono::milliseconds()> wait;  // max wait for events (default 20 ms)
+  };
+  // Runs until SIGINT/SIGTERM: events, liveliness assertion, health. Checks first that every endpoint the
+  // topology declares for this service was created. Returns the process exit code.
+  int run(const Loop& loop);
+
+ private:
+  void declare(const bus::TopicSpec& spec, bool read);
+  void verify_endpoints() const;
+  void on_ground_command(const gnc::GroundCommand& c);
+  void save();
+
+  bus::Bus& bus_;
+  std::string service_;
+  ParticipantTopology topology_;
+  std::set<std::string> created_reads_, created_writes_;
+  ServiceLog log_;
+  EventQueue events_;
+  HealthCounters counters_;
+  std::unique_ptr<HealthReporter> health_;
+  double t_s_ = 0.0;
+
+  std::set<gnc::GroundCommandKind> command_kinds_;
+  std::function<void(const gnc::GroundCommand&)> command_handler_;
+  std::unique_ptr<AckPublisher> acks_;
+  std::unique_ptr<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>> command_reader_;
+  persist::CommandDedupe seen_;
+  std::uint64_t duplicates_ = 0;
+
+  std::unique_ptr<persist::CheckpointFile> checkpoint_file_;
+  std::optional<nlohmann::json> restored_;
+  nlohmann::json last_state_;
+  std::vector<std::function<std::uint64_t()>> deadline_sources_;
+  std::uint64_t dropped_reported_ = 0;
+  std::chrono::steady_clock::time_point last_assert_{};
+};
+
+}  // namespace gnc::runtime

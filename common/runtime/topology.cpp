@@ -1,0 +1,86 @@
+#include "runtime/topology.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace gnc::runtime {
+namespace {
+
+using nlohmann::json;
+
+std::set<std::string> topic_list(const json& doc, const std::string& where, const std::set<std::string>& topics) {
+  if (!doc.is_array()) throw TopologyError(where + ": must be a list of topic names");
+  std::set<std::string> out;
+  for (const auto& t : doc) {
+    if (!t.is_string()) throw TopologyError(where + ": must be a list of topic names");
+    const auto name = t.get<std::string>();
+    if (!topics.count(name)) throw TopologyError(where + ": unknown topic '" + name + "'");
+    out.insert(name);
+  }
+  return out;
+}
+
+std::vector<std::string> name_list(const json& doc, const std::string& where) {
+  if (!doc.is_array()) throw TopologyError(where + ": must be a list of participant names");
+  std::vector<std::string> out;
+  for (const auto& n : doc) {
+    if (!n.is_string()) throw TopologyError(where + ": must be a list of participant names");
+    out.push_back(n.get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+const ParticipantTopology& Topology::of(const std::string& participant) const {
+  const auto it = participants.find(participant);
+  if (it == participants.end()) throw TopologyError("topology has no participant '" + participant + "'");
+  return it->second;
+}
+
+std::string default_topology_path() {
+  if (const char* env = std::getenv("GNC_TOPOLOGY"); env && *env) return env;
+  return GNC_DEFAULT_TOPOLOGY;
+}
+
+Topology load_topology(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TopologyError(path + ": cannot open topology file");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw TopologyError(path + ": invalid JSON: " + e.what());
+  }
+  if (!doc.is_object() || !doc.contains("topics") || !doc.contains("participants") || !doc["topics"].is_object() ||
+      !doc["participants"].is_object())
+    throw TopologyError(path + ": needs objects 'topics' and 'participants'");
+  Topology t;
+  for (const auto& [name, _] : doc["topics"].items()) t.topics.insert(name);
+  for (const auto& [name, p] : doc["participants"].items()) {
+    const std::string where = path + ": participants." + name;
+    if (!p.is_object()) throw TopologyError(where + ": must be an object");
+    for (const auto& [key, _] : p.items())
+      if (key != "reads" && key != "writes" && key != "lockstep") throw TopologyError(where + ": unknown key '" + key + "'");
+    ParticipantTopology pt;
+    pt.reads = topic_list(p.value("reads", json::array()), where + ".reads", t.topics);
+    pt.writes = topic_list(p.value("writes", json::array()), where + ".writes", t.topics);
+    if (p.contains("lockstep")) {
+      const auto& l = p["lockstep"];
+      if (!l.is_object()) throw TopologyError(where + ".lockstep: must be an object");
+      pt.lockstep_required = name_list(l.value("required", json::array()), where + ".lockstep.required");
+      pt.lockstep_optional = name_list(l.value("optional", json::array()), where + ".lockstep.optional");
+    }
+    t.participants.emplace(name, std::move(pt));
+  }
+  for (const auto& [name, p] : t.participants)
+    for (const auto* peers : {&p.lockstep_required, &p.lockstep_optional})
+      for (const auto& peer : *peers)
+        if (!t.participants.count(peer))
+          throw TopologyError(path + ": participants." + name + ".lockstep names unknown participant '" + peer + "'");
+  return t;
+}
+
+}  // namespace gnc::runtime

@@ -1,0 +1,35 @@
+#pragma once
+// The one place that says who talks to whom: deploy/graph/topology.json. Services check every endpoint they
+// create against their entry (ServiceRuntime), tests check the docs against it, the security permissions are
+// generated from it.
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gnc::runtime {
+
+struct TopologyError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ParticipantTopology {
+  std::set<std::string> reads;
+  std::set<std::string> writes;
+  std::vector<std::string> lockstep_required;  // clock master only: peers every tick waits for
+  std::vector<std::string> lockstep_optional;  // waited for while alive and synced
+};
+
+struct Topology {
+  std::set<std::string> topics;
+  std::map<std::string, ParticipantTopology> participants;
+  // Throws TopologyError when `participant` has no entry.
+  const ParticipantTopology& of(const std::string& participant) const;
+};
+
+std::string default_topology_path();  // $GNC_TOPOLOGY if set, else the repository's deploy/graph/topology.json
+// Throws TopologyError naming the file and the key for anything malformed (unknown topic in a list, ...).
+Topology load_topology(const std::string& path);
+
+}  // namespace gnc::runtime

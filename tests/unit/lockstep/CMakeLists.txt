@@ -1,0 +1,2 @@
+gnc_unit_test(lockstep_tests lockstep_barrier_test.cpp tick_pairing_test.cpp)
+target_link_libraries(lockstep_tests PRIVATE gnc_lockstep)

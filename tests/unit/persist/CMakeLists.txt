@@ -1,0 +1,2 @@
+gnc_unit_test(persist_tests checkpoint_file_test.cpp command_dedupe_test.cpp)
+target_link_libraries(persist_tests PRIVATE gnc_persist)

@@ -13,7 +13,7 @@
 //   direct ping->pong, pong->ping          cross-check: both processes read the same CLOCK_MONOTONIC
 //   pong turnaround                        receive-to-reply time inside the pong process
 // --handoff direct: timestamps and the reply are taken in the DDS listener callback (the bus alone);
-// --handoff queue: each side hands the sample to another thread through bus::EventQueue first, as every
+// --handoff queue: each side hands the sample to another thread through runtime::EventQueue first, as every
 // service does, so a hop costs what a service hop costs.
 #include <dirent.h>
 #include <sys/wait.h>
@@ -39,8 +39,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bus/bus.hpp"
-#include "bus/event_queue.hpp"
-#include "bus/shutdown.hpp"
+#include "runtime/event_queue.hpp"
+#include "runtime/shutdown.hpp"
 #include "gnc_attitude.h"
 #include "gnc_attitudePubSubTypes.h"
 
@@ -199,7 +199,7 @@ int run_pong(const Options& o) {
   const std::string profile = profile_of(o, S::kProfile);
   bus::Bus bus({o.domain, o.profiles, "bench-bus-latency-pong"});
   bus::Writer<T, typename S::PubSubType> writer(bus, {o.pong_topic, profile});
-  bus::EventQueue events;
+  runtime::EventQueue events;
   bool end = false;
   auto reply = [&](T c, std::uint64_t received_ns) {
     if (c.command_id() == kEndId) {
@@ -222,7 +222,7 @@ int run_pong(const Options& o) {
       events.post([&reply, c, t] { reply(c, t); });
     }
   });
-  while (!bus::shutdown_requested()) {
+  while (!runtime::shutdown_requested()) {
     events.run_for(std::chrono::milliseconds(20));
     std::lock_guard lock(end_mutex);
     if (end) break;
@@ -247,7 +247,7 @@ int run_ping(const Options& o, std::vector<RateResult>& results, std::size_t& cd
   std::mutex mutex;
   std::condition_variable cv;
   std::optional<Echo> echo;
-  bus::EventQueue events;
+  runtime::EventQueue events;
   const bool direct = o.handoff == "direct";
   auto take = [&](T c, std::uint64_t t) {
     Echo e;
@@ -291,7 +291,7 @@ int run_ping(const Options& o, std::vector<RateResult>& results, std::size_t& cd
     std::vector<double> rtt, p2p, p2i, turn;
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
     auto next = Clock::now();
-    for (int i = 0; i < o.warmup + o.samples && !bus::shutdown_requested(); ++i) {
+    for (int i = 0; i < o.warmup + o.samples && !runtime::shutdown_requested(); ++i) {
       std::this_thread::sleep_until(next);
       next += period;
       auto sample = S::make(++seq);
@@ -337,7 +337,7 @@ int run_ping(const Options& o, std::vector<RateResult>& results, std::size_t& cd
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   stop_loop = true;
   if (loop.joinable()) loop.join();
-  return bus::shutdown_requested() ? 130 : 0;
+  return runtime::shutdown_requested() ? 130 : 0;
 }
 
 // Fast DDS shared-memory port segments of this domain left in /dev/shm (RTPS ports 7400 + 250 * domain ...).
@@ -476,7 +476,7 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", o.warmup, "Exchanges discarded before each rate's measurement")->check(CLI::Range(0, 100000))->capture_default_str();
   app.add_option("--type", o.type, "command: gnc::AttitudeCommand (shared-memory transport); state: gnc::AttitudeState (data-sharing)")
       ->check(CLI::IsMember({"command", "state"}))->capture_default_str();
-  app.add_option("--handoff", o.handoff, "direct: reply/timestamp in the DDS callback; queue: through bus::EventQueue like the services")
+  app.add_option("--handoff", o.handoff, "direct: reply/timestamp in the DDS callback; queue: through runtime::EventQueue like the services")
       ->check(CLI::IsMember({"direct", "queue"}))->capture_default_str();
   app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles (default: $GNC_DDS_PROFILES or deploy/dds/profiles.xml)");
   app.add_option("--profile", o.profile, "QoS profile pair w.<name>/r.<name> for both topics (default: attitude_command or attitude_state)");
@@ -494,7 +494,7 @@ int main(int argc, char** argv) {
     std::cerr << "bench_bus_latency: error: " << e.what() << " (see --help)\n";
     return 2;
   }
-  bus::install_shutdown_handlers();
+  runtime::install_shutdown_handlers();
   try {
     return o.type == "state" ? run_roles<gnc::AttitudeState>(o) : run_roles<gnc::AttitudeCommand>(o);
   } catch (const std::exception& e) {

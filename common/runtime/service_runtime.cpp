@@ -24,16 +24,22 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
     return;
   }
   std::filesystem::create_directories(options.state_dir);
-  checkpoint_file_ = std::make_unique<persist::CheckpointFile>(
-      persist::CheckpointOptions{options.state_dir, service_ + ".checkpoint", "gnc-service-checkpoint/" + service_, kCheckpointVersion,
-                                 persist::FsyncPolicy::kAtMostEvery, std::chrono::seconds(1)});
+  // Process crashes (the fault model) need no fsync; at most one a second bounds a host crash's loss.
+  persist::CheckpointOptions policy;
+  policy.fsync = persist::FsyncPolicy::kInterval;
+  policy.fsync_interval_s = 1.0;
+  checkpoint_file_ = std::make_unique<persist::CheckpointFile>(options.state_dir, service_ + ".checkpoint", service_, kCheckpointVersion, policy);
   if (auto doc = checkpoint_file_->load()) {
-    seen_ = persist::CommandDedupe::from_json(doc->at("seen_commands"));
-    restored_ = doc->at("state");
-    last_state_ = *restored_;
-    log_.info("restored from checkpoint (" + std::to_string(seen_.size()) + " command ids seen)");
-  } else if (!checkpoint_file_->last_error().empty()) {
-    log_.warn("checkpoint not restored: " + checkpoint_file_->last_error() + "; starting from scratch");
+    try {
+      seen_ = persist::CommandDedupe::from_json(doc->at("seen_commands"));
+      restored_ = doc->at("state");
+      last_state_ = *restored_;
+      log_.info("restoring from " + checkpoint_file_->path().string() + " (" + std::to_string(seen_.size()) + " command ids seen)");
+    } catch (const std::exception& e) {
+      log_.warn(std::string("checkpoint not restored: ") + e.what() + "; starting from scratch");
+    }
+  } else if (checkpoint_file_->last_status() != persist::LoadStatus::kMissing) {
+    log_.warn("checkpoint not restored: " + checkpoint_file_->last_reason() + "; starting from scratch");
   }
 }
 
@@ -97,9 +103,11 @@ void ServiceRuntime::checkpoint(nlohmann::json service_state) {
 
 void ServiceRuntime::save() {
   if (!checkpoint_file_) return;
-  if (!checkpoint_file_->save({{"state", last_state_}, {"seen_commands", seen_.to_json()}})) {
+  try {
+    checkpoint_file_->save({{"state", last_state_}, {"seen_commands", seen_.to_json()}});
+  } catch (const std::exception& e) {
     ++counters_.errors;
-    log_.error("checkpoint not saved: " + checkpoint_file_->last_error());
+    if (counters_.errors % 100 == 1) log_.error(std::string("checkpoint not saved: ") + e.what());
   }
 }
 

@@ -23,17 +23,20 @@
       </rtps>
     </participant>
 
-    <!-- ephemeris/state: every tick, reliable, volatile -->
+    <!-- ephemeris/state: every tick, reliable, transient-local (like attitude/command and attitude/state): a restarted
+         service receives the last ticks of the stream it joins (its writer's history of 50), so it can answer the tick
+         in flight at once -- a restarted actuator sim the tick it is at, a restarted planner the newest tick -- and a
+         restarted clock master learns the last tick answered. Every service ignores history older than its state. -->
     <data_writer profile_name="w.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.ephemeris_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
     <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness.
@@ -44,7 +47,7 @@
     <data_writer profile_name="w.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
@@ -55,7 +58,7 @@
     <data_reader profile_name="r.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
@@ -63,7 +66,7 @@
     <data_writer profile_name="w.attitude_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
@@ -74,7 +77,7 @@
     <data_reader profile_name="r.attitude_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>

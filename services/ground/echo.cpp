@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "bus/bus.hpp"
-#include "bus/event_queue.hpp"
-#include "bus/shutdown.hpp"
+#include "runtime/event_queue.hpp"
+#include "runtime/shutdown.hpp"
 #include "format.hpp"
 #include "gnc_attitudePubSubTypes.h"
 #include "gnc_ephemerisPubSubTypes.h"
@@ -20,7 +20,7 @@ namespace {
 template <typename T, typename PubSub>
 int run(const EchoOptions& o, const bus::TopicSpec& spec) {
   bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo"});
-  bus::EventQueue events;
+  runtime::EventQueue events;
   long seen = 0;
   bus::Reader<T, PubSub> reader(bus, spec, [&](const T& sample, const auto&) {
     events.post([&, sample] {
@@ -30,7 +30,7 @@ int run(const EchoOptions& o, const bus::TopicSpec& spec) {
     });
   });
   const auto start = std::chrono::steady_clock::now();
-  while (!bus::shutdown_requested()) {
+  while (!runtime::shutdown_requested()) {
     events.run_for(std::chrono::milliseconds(50));
     if (o.count > 0 && seen >= o.count) break;
     if (o.duration_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.duration_s)) break;
@@ -55,7 +55,7 @@ int echo_topic(const EchoOptions& o) {
   if (t == bus::kSystemHealth.name) return run<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>(o, bus::kSystemHealth);
   if (t == bus::kPlanManeuver.name) {
     bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo"});
-    bus::EventQueue events;
+    runtime::EventQueue events;
     long seen = 0;
     bus::Reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType> reader(bus, bus::kPlanManeuver, [&](const gnc::ManeuverPlan& p, const auto&) {
       events.post([&, p] {
@@ -64,7 +64,7 @@ int echo_topic(const EchoOptions& o) {
       });
     });
     const auto start = std::chrono::steady_clock::now();
-    while (!bus::shutdown_requested() && !(o.count > 0 && seen >= o.count) &&
+    while (!runtime::shutdown_requested() && !(o.count > 0 && seen >= o.count) &&
            !(o.duration_s > 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.duration_s)))
       events.run_for(std::chrono::milliseconds(50));
     return 0;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bus/bus.hpp"
-#include "bus/event_queue.hpp"
+#include "runtime/event_queue.hpp"
 #include "gnc_attitudePubSubTypes.h"
 #include "gnc_groundPubSubTypes.h"
 #include "gnc_healthPubSubTypes.h"
@@ -40,7 +40,7 @@ class GroundClient {
  private:
   bus::Bus& bus_;
   Handlers handlers_;
-  bus::EventQueue events_;  // the ground reads its results on the main thread
+  runtime::EventQueue events_;  // the ground reads its results on the main thread
   std::map<std::string, std::string> writer_service_;  // publication handle → service name (health)
   std::unique_ptr<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>> command_writer_;
   std::unique_ptr<bus::Reader<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_reader_;

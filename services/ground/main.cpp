@@ -11,7 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bus/bus.hpp"
-#include "bus/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 #include "echo.hpp"
 #include "format.hpp"
 #include "ground_client.hpp"
@@ -62,7 +62,7 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
     return 3;
   }
   const auto deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(c.timeout_s));
-  while (!result && !bus::shutdown_requested() && clock_type::now() < deadline) client.pump(std::chrono::milliseconds(50));
+  while (!result && !runtime::shutdown_requested() && clock_type::now() < deadline) client.pump(std::chrono::milliseconds(50));
   if (!result) {
     std::cerr << "gnc-ground: timeout after " << c.timeout_s << " s waiting for " << (wait ? "completion" : "acceptance") << " of " << id << '\n';
     return 3;
@@ -145,7 +145,7 @@ int run_watch(const Common& c, const WatchOptions& w) {
   };
   ground::GroundClient client(bus, h);
   const auto start = clock_type::now();
-  while (!bus::shutdown_requested()) {
+  while (!runtime::shutdown_requested()) {
     client.pump(std::chrono::milliseconds(50));
     const auto now = clock_type::now();
     if (status_seen && !gap_open && now - last_status_wall > std::chrono::milliseconds(1500) &&
@@ -168,7 +168,7 @@ int run_listing(const Common& c, bool plans, double listen_s) {
   else h.alarm = [&](const gnc::SsvAlarm& a) { alarms[a.alarm_id().to_string()] = a; };
   ground::GroundClient client(bus, h);
   const auto until = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(listen_s));
-  while (clock_type::now() < until && !bus::shutdown_requested()) client.pump(std::chrono::milliseconds(50));
+  while (clock_type::now() < until && !runtime::shutdown_requested()) client.pump(std::chrono::milliseconds(50));
   if (plans) {
     if (plan_list.empty() && !c.json) std::cout << "no plan published\n";
     for (const auto& [id, p] : plan_list) print(c, ground::to_json(p, false), ground::line(p));
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
     std::cerr << "gnc-ground: error: " << e.what() << " (see --help)\n";
     return 2;
   }
-  bus::install_shutdown_handlers();
+  runtime::install_shutdown_handlers();
   try {
     if (*man) {
       auto cmd = base_command(gnc::GROUND_MANEUVER, id, "man");

@@ -15,7 +15,7 @@
 
 #include "bus/bus.hpp"
 #include "bus/convert.hpp"
-#include "bus/shutdown.hpp"
+#include "runtime/shutdown.hpp"
 #include "bus/topics.hpp"
 #include "ground_client.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
@@ -174,7 +174,7 @@ int run_rendezvous(const RendezvousOptions& o) {
     std::cerr << "gnc-ground: error: cannot write rendezvous/request\n";
     return 3;
   }
-  while (!bus::shutdown_requested()) {
+  while (!runtime::shutdown_requested()) {
     {
       std::lock_guard lock(mutex);
       if (result) break;

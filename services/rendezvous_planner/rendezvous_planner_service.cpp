@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "bus/convert.hpp"
-#include "bus/shutdown.hpp"
 #include "rendezvous/case_file.hpp"
 #include "rendezvous/case_planner.hpp"
 
@@ -134,13 +133,18 @@ gnc::RendezvousStrategy plan_request(const gnc::RendezvousRequest& request) {
   return s;
 }
 
-RendezvousPlannerService::RendezvousPlannerService(bus::Bus& bus) : bus_(bus) {
-  health_ = std::make_unique<bus::HealthReporter>(bus_, kService);
-  strategy_writer_ =
-      std::make_unique<bus::Writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>>(bus_, bus::kRendezvousStrategy);
-  request_reader_ = std::make_unique<bus::Reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>>(
-      bus_, bus::kRendezvousRequest,
-      [this](const gnc::RendezvousRequest& r, const auto&) { events_.post([this, r] { on_request(r); }); });
+RendezvousPlannerService::RendezvousPlannerService(runtime::ServiceRuntime& rt) : rt_(rt) {
+  if (const auto& saved = rt_.restored_state()) {
+    try {
+      seen_requests_ = persist::CommandDedupe::from_json(saved->at("seen_requests"));
+      rt_.counters().restored = true;
+    } catch (const std::exception& e) {
+      rt_.log().error(std::string("checkpoint unusable (") + e.what() + "); request ids forgotten");
+    }
+  }
+  strategy_writer_ = rt_.writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>(bus::kRendezvousStrategy);
+  request_reader_ = rt_.reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>(
+      bus::kRendezvousRequest, [this](const gnc::RendezvousRequest& r) { on_request(r); });
   worker_ = std::thread([this] { worker_loop(); });
 }
 
@@ -154,15 +158,16 @@ RendezvousPlannerService::~RendezvousPlannerService() {
 }
 
 void RendezvousPlannerService::on_request(const gnc::RendezvousRequest& r) {
-  ++counters_.samples_in;
+  ++rt_.counters().samples_in;
   const std::string id = r.request_id().to_string();
   if (id.empty()) {
-    ++counters_.commands_rejected;
-    log_.warn("request without request_id ignored");
+    ++rt_.counters().commands_rejected;
+    rt_.log().warn("request without request_id ignored");
     return;
   }
-  if (!seen_requests_.insert(id).second) return;  // a repeat: its strategy is on the durable topic
-  log_.info("request " + id + " (" + std::to_string(r.case_json().size()) + " bytes of case)");
+  if (!seen_requests_.first_time(id)) return;  // a repeat: its strategy is on the durable topic
+  rt_.checkpoint({{"seen_requests", seen_requests_.to_json()}});
+  rt_.log().info("request " + id + " (" + std::to_string(r.case_json().size()) + " bytes of case)");
   {
     std::lock_guard lock(mutex_);
     pending_.push_back(r);
@@ -186,7 +191,7 @@ void RendezvousPlannerService::worker_loop() {
       std::lock_guard lock(mutex_);
       busy_with_.clear();
     }
-    events_.post([this, s] { on_result(s); });
+    rt_.post([this, s] { on_result(s); });
   }
 }
 
@@ -195,25 +200,25 @@ void RendezvousPlannerService::on_result(gnc::RendezvousStrategy s) {
   const std::string status = s.status().to_string();
   s.header(bus::make_header(kService, ++seq_, 0.0, 0));
   if (status == "OK") {
-    ++counters_.commands_accepted;
-    log_.info("request " + id + ": OK, F " + std::to_string(s.total_dv_mps()) + " m/s (" + s.method().to_string() +
+    ++rt_.counters().commands_accepted;
+    rt_.log().info("request " + id + ": OK, F " + std::to_string(s.total_dv_mps()) + " m/s (" + s.method().to_string() +
               ", " + std::to_string(s.compute_s()) + " s)");
   } else {
-    ++counters_.commands_rejected;
-    log_.warn("request " + id + ": " + status + ": " + s.reason().to_string());
+    ++rt_.counters().commands_rejected;
+    rt_.log().warn("request " + id + ": " + status + ": " + s.reason().to_string());
   }
   if (strategy_writer_->write(s)) {
-    ++counters_.samples_out;
+    ++rt_.counters().samples_out;
   } else {
-    ++counters_.errors;
-    log_.error("request " + id + ": cannot write rendezvous/strategy");
+    ++rt_.counters().errors;
+    rt_.log().error("request " + id + ": cannot write rendezvous/strategy");
   }
 }
 
 int RendezvousPlannerService::run() {
-  log_.info("domain " + std::to_string(bus_.domain_id()) + ", waiting for rendezvous/request");
-  while (!bus::shutdown_requested()) {
-    events_.run_for(std::chrono::milliseconds(50));
+  rt_.log().info("domain " + std::to_string(rt_.bus().domain_id()) + ", waiting for rendezvous/request");
+  runtime::ServiceRuntime::Loop loop;
+  loop.detail = [this] {
     std::string busy;
     std::size_t queued = 0;
     {
@@ -221,11 +226,9 @@ int RendezvousPlannerService::run() {
       busy = busy_with_;
       queued = pending_.size();
     }
-    const std::string detail = busy.empty() ? "idle" : "computing " + busy + (queued ? " (+" + std::to_string(queued) + " queued)" : "");
-    health_->update("RUNNING", 0.0, counters_, detail);
-  }
-  log_.info("shutting down");
-  return 0;
+    return busy.empty() ? std::string("idle") : "computing " + busy + (queued ? " (+" + std::to_string(queued) + " queued)" : "");
+  };
+  return rt_.run(loop);
 }
 
 }  // namespace gnc::services

@@ -14,9 +14,8 @@
 #include <thread>
 
 #include "bus/bus.hpp"
-#include "bus/event_queue.hpp"
-#include "bus/health.hpp"
-#include "bus/service_log.hpp"
+#include "persist/command_dedupe.hpp"
+#include "runtime/service_runtime.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
 
 namespace gnc::services {
@@ -26,7 +25,7 @@ gnc::RendezvousStrategy plan_request(const gnc::RendezvousRequest& request);
 
 class RendezvousPlannerService {
  public:
-  explicit RendezvousPlannerService(bus::Bus& bus);
+  explicit RendezvousPlannerService(runtime::ServiceRuntime& rt);
   ~RendezvousPlannerService();
   RendezvousPlannerService(const RendezvousPlannerService&) = delete;
   RendezvousPlannerService& operator=(const RendezvousPlannerService&) = delete;
@@ -37,14 +36,10 @@ class RendezvousPlannerService {
   void on_result(gnc::RendezvousStrategy s);
   void worker_loop();
 
-  bus::Bus& bus_;
-  bus::ServiceLog log_{"gnc-rendezvous-planner"};
-  bus::EventQueue events_;
-  bus::HealthCounters counters_;
-  std::unique_ptr<bus::HealthReporter> health_;
+  runtime::ServiceRuntime& rt_;
   std::unique_ptr<bus::Writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>> strategy_writer_;
   std::unique_ptr<bus::Reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>> request_reader_;
-  std::set<std::string> seen_requests_;
+  persist::CommandDedupe seen_requests_;  // request ids, bounded and checkpointed (a repeat is never recomputed)
   std::uint64_t seq_ = 0;
 
   // Worker: pending requests, the one being computed.

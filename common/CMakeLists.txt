@@ -1,5 +1,6 @@
 # Shared libraries. Domain libraries (everything but bus/) touch no DDS, no files, no clock.
 add_subdirectory(math)
+add_subdirectory(snapshot)
 add_subdirectory(frames)
 add_subdirectory(ephemeris)
 add_subdirectory(thermal)

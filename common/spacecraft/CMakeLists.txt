@@ -9,6 +9,7 @@ add_library(gnc_spacecraft STATIC
   thrusters.cpp
   attitude_controller.cpp
   attitude_command.cpp
-  actuator_sim.cpp)
-target_link_libraries(gnc_spacecraft PUBLIC gnc_ephemeris gnc_config)
+  actuator_sim.cpp
+  actuator_sim_snapshot.cpp)
+target_link_libraries(gnc_spacecraft PUBLIC gnc_ephemeris gnc_config gnc_snapshot)
 gnc_warnings(gnc_spacecraft)

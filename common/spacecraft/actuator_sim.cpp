@@ -56,6 +56,40 @@ void ActuatorSimCore::reset(double t_s, const Quat& q_B_I, const Vec3& w_B, doub
   latest_accepted_t_s_ = 0.0;
 }
 
+std::optional<double> ActuatorSimCore::latest_accepted_t_s() const {
+  return any_accepted_ ? std::optional<double>(latest_accepted_t_s_) : std::nullopt;
+}
+
+void ActuatorSimCore::restore(const ActuatorSimState& state, const std::deque<AttitudeCommand>& queued,
+                              std::optional<double> latest_accepted_t_s) {
+  const auto refuse = [](const std::string& why) { throw std::invalid_argument("actuator sim restore: " + why); };
+  if (!std::isfinite(state.t_s)) refuse("time is not finite");
+  if (!math::is_unit_quaternion(state.q_B_I.w(), state.q_B_I.x(), state.q_B_I.y(), state.q_B_I.z(), 1e-6))
+    refuse("q_B_I must be a finite unit quaternion (within 1e-6)");
+  if (!state.w_B.allFinite()) refuse("w_B is not finite");
+  if (!std::isfinite(state.propellant_used_kg) || state.propellant_used_kg < 0.0) refuse("propellant used must be >= 0");
+  if (state.hold_q_B_L && !math::is_unit_quaternion(state.hold_q_B_L->w(), state.hold_q_B_L->x(), state.hold_q_B_L->y(),
+                                                    state.hold_q_B_L->z(), 1e-6))
+    refuse("latched hold attitude must be a unit quaternion");
+  if (state.mode == ActuatorMode::kTracking && !state.active_command) refuse("TRACKING without an active command");
+  if (state.active_command)
+    if (auto error = command_content_error(*state.active_command, options_.limits)) refuse("active command: " + *error);
+  if (queued.size() > options_.max_queued_commands) refuse("more queued commands than the queue holds");
+  for (std::size_t i = 0; i < queued.size(); ++i) {
+    if (auto error = command_content_error(queued[i], options_.limits)) refuse("queued command: " + *error);
+    if (i > 0 && !(queued[i].t_s > queued[i - 1].t_s)) refuse("queued commands out of time order");
+  }
+  if (!queued.empty() && state.active_command && queued.front().t_s < state.active_command->t_s)
+    refuse("queued command older than the active one");
+  if ((state.active_command || !queued.empty()) && !latest_accepted_t_s) refuse("commands but no latest accepted time");
+  if (latest_accepted_t_s && (!std::isfinite(*latest_accepted_t_s) || (!queued.empty() && *latest_accepted_t_s < queued.back().t_s)))
+    refuse("latest accepted time older than the queued commands");
+  state_ = state;
+  queued_ = queued;
+  any_accepted_ = latest_accepted_t_s.has_value();
+  latest_accepted_t_s_ = latest_accepted_t_s.value_or(0.0);
+}
+
 CommandVerdict ActuatorSimCore::submit(const AttitudeCommand& command) {
   if (auto error = command_content_error(command, options_.limits)) return {false, *error};
   if (any_accepted_ && command.t_s < latest_accepted_t_s_)

@@ -101,6 +101,17 @@ class ActuatorSimCore {
   ActuatorTick report(const ephem::EphemerisSnapshot& at) const;
 
   const ActuatorSimState& state() const { return state_; }
+  // The rest of what carries over between steps (checkpoints): accepted commands not yet active, in time
+  // order, and the time of the latest accepted command (nothing before the first since reset()).
+  const std::deque<AttitudeCommand>& queued_commands() const { return queued_; }
+  std::optional<double> latest_accepted_t_s() const;
+  // Replaces everything that carries over between steps, e.g. from a checkpoint. The controller, thrusters
+  // and model keep no other state (PWM pulses start at each cycle start). Throws std::invalid_argument, with
+  // the core unchanged, for a state reset() would refuse, a non-unit latched hold attitude, TRACKING without
+  // an active command, a queue out of time order, longer than the options allow, older than the active
+  // command or holding a command submit() would refuse, or a latest accepted time older than the queue.
+  void restore(const ActuatorSimState& state, const std::deque<AttitudeCommand>& queued,
+               std::optional<double> latest_accepted_t_s);
   const SpacecraftModel& model() const { return model_; }
   const ControllerGains& gains() const { return gains_; }
   const ActuatorSimOptions& options() const { return options_; }

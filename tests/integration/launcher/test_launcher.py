@@ -78,8 +78,9 @@ class Box:
         if exc_type is not None:
             for run in self.runs:
                 lines = run.output().splitlines()
-                if len(lines) > 120:
-                    lines = lines[:40] + [f"... ({len(lines) - 120} lines left out)"] + lines[-80:]
+                if len(lines) > 120:   # the launcher's own lines in full, the services' last ones
+                    ours = [line for line in lines[:-40] if line.startswith(("[launcher]", "[monitor]"))]
+                    lines = ours + [f"... (other lines left out; the last 40:)"] + lines[-40:]
                 sys.stderr.write(f"---- launcher output ({' '.join(run.argv[1:])}):\n" + "\n".join(lines) + "\n")
         left = self.kill_marked()
         shutil.rmtree(self.tmp, ignore_errors=True)
@@ -229,6 +230,7 @@ def case_restart():
                               run.pids()["alpha"])
         check(time.monotonic() - t0 >= 0.45, "alpha restarted before its 0.5 s backoff")
         run.wait_line(r"^\[launcher\] +alpha exited \(signal 9\); restarting in 0\.5 s \(restart 1\)$")
+        run.wait_line(r"^\[launcher\] +alpha restarted \(restart 1, cause: signal 9\): 0\.[5-9]\d s after the fault$")
         run.wait_line(rf"^\[alpha\] +alpha up pid={second} ")
         check(not alive(first), "the killed alpha is still alive")
         os.kill(second, signal.SIGKILL)
@@ -426,6 +428,167 @@ def case_run_after():
         check("graph not ready; not running the scenario" in bad.output() and "SHOULD-NOT-RUN" not in bad.output(),
               "a graph with a failed service must not run the scenario")
         box.assert_nothing_left()
+
+
+def write_graph(box, doc, name="graph.json"):
+    path = os.path.join(box.tmp, name)
+    with open(path, "w") as f:
+        json.dump(doc, f)
+    return path
+
+
+def case_state_dir():
+    """{state_dir} is <log-dir>/state by default, emptied at every launch, kept across a restart within one,
+    and kept with --resume; a foreign non-empty --state-dir is refused rather than emptied."""
+    with Box("state-dir") as box:
+        run = box.launch()
+        state = os.path.join(run.log_dir, "state")
+        run.wait_line(rf"^\[launcher\] +state in {re.escape(state)} \(fresh: emptied\)$")
+        first = run.wait_up("alpha")["alpha"]
+        run.wait_line(r"^\[alpha\] +alpha restored count=0$")
+        check(os.path.isfile(os.path.join(state, "alpha.count")), "alpha's state file is not in <log-dir>/state")
+        os.kill(first, signal.SIGKILL)
+        run.wait_line(r"^\[alpha\] +alpha restored count=1$")   # the restarted alpha found its state
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+
+        again = box.launch("--log-dir", run.log_dir, name="again")
+        again.wait_line(r"^\[alpha\] +alpha restored count=0$")   # a new launch never restores an old run's state
+        again.signal(signal.SIGTERM)
+        check(again.wait() == 0, f"second launch: exit code {again.proc.returncode}, expected 0")
+
+        resumed = box.launch("--log-dir", run.log_dir, "--resume", name="resumed")
+        resumed.wait_line(r"^\[launcher\] +state in .* \(resumed: 1 entry kept\)$")
+        resumed.wait_line(r"^\[alpha\] +alpha restored count=1$")
+        resumed.signal(signal.SIGTERM)
+        check(resumed.wait() == 0, f"--resume launch: exit code {resumed.proc.returncode}, expected 0")
+
+        foreign = os.path.join(box.tmp, "foreign")
+        os.makedirs(foreign)
+        with open(os.path.join(foreign, "precious"), "w") as f:
+            f.write("not the launcher's\n")
+        for args, fragment in ((["--state-dir", foreign], "not a gnc-launch state directory"),
+                               (["--resume"], "--resume needs the --state-dir")):
+            res = subprocess.run([LAUNCHER, "--graph", GRAPH, "--bin-dir", HERE, *args], capture_output=True,
+                                 text=True, timeout=30, stdin=subprocess.DEVNULL,
+                                 env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
+            check(res.returncode == 2 and fragment in res.stderr and not res.stdout,
+                  f"{args}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r}")
+        check(os.path.exists(os.path.join(foreign, "precious")), "a foreign state dir was emptied")
+        box.assert_nothing_left()
+
+
+def case_config_error():
+    """A service exiting with code 2 is not restarted: the graph is stopped cleanly, one line names the service,
+    its code and its last output, and the launcher exits 3."""
+    with Box("config-error") as box:
+        run = box.launch("--set", "oneshot.exit-code=2", "--set", "oneshot.exit-message=error: no such option --frob")
+        check(run.wait() == 3, f"exit code {run.proc.returncode}, expected 3")
+        out = run.output()
+        lines = [l for l in out.splitlines() if "configuration error: " in l]
+        check(len(lines) == 1 and re.fullmatch(
+            r"\[launcher\] +configuration error: oneshot exited with code 2, not restarted; its last output: "
+            r".*oneshot exiting with code 2 \| error: no such option --frob", lines[0]), f"error line: {lines}")
+        check(re.search(r"^\[launcher\] +configuration error in oneshot: stopping \d+ process group\(s\)$", out, re.M),
+              "the graph was not stopped")
+        check(run.log("oneshot").count("oneshot up ") == 1, "oneshot (exit 2) was restarted")
+        for name in ("alpha", "beta"):
+            check(re.search(rf"^\[launcher\] +{name} stopped \(", out, re.M), f"{name} was not stopped")
+        check("SIGKILL" not in out, "the stop was not clean")
+        box.assert_nothing_left()
+
+
+def hang_graph(box, startup_timeout_s=6):
+    """Fake services under their own executable names (the monitor names services by executable), a fake
+    monitor turning their heartbeats into liveliness events, lease 1 s, lost_grace_s 1 s."""
+    bin_dir = os.path.join(box.tmp, "bin")
+    os.makedirs(bin_dir)
+    for exe, target in (("fake-a", "fake_service.py"), ("fake-slow", "fake_service.py"),
+                        ("fake-mute", "fake_service.py"), ("fake-monitor", "fake_monitor.py")):
+        os.symlink(os.path.join(HERE, target), os.path.join(bin_dir, exe))
+    beats = ["--heartbeat-dir", "{log_dir}/heartbeats", "--period", "0.1"]
+    graph = write_graph(box, {
+        "monitor": {"executable": "fake-monitor", "args": ["--heartbeat-dir", "{log_dir}/heartbeats", "--lease-s", "1"],
+                    "lost_grace_s": 1.0, "startup_timeout_s": startup_timeout_s, "stale_lost_s": 2.0},
+        "services": [
+            {"name": "a", "executable": "fake-a", "args": ["--name", "a", *beats],
+             "restart": {"backoff_initial_s": 0.2, "backoff_max_s": 0.2}},   # restarted before its lease ends
+            {"name": "slow", "executable": "fake-slow", "args": ["--name", "slow", *beats, "--alive-after", "3"]},
+            {"name": "mute", "executable": "fake-mute", "args": ["--name", "mute", *beats, "--alive-after", "1e9"],
+             "restart": {"max_restarts": 1}},
+        ]})
+    return graph, bin_dir
+
+
+def sigstop_and_expect_restart(run, pid, restart):
+    """SIGSTOP service a: reported lost one lease (1 s) later, SIGKILLed lost_grace_s (1 s) after that and
+    restarted at once: a new pid within lease + lost_grace_s + 2 s."""
+    t0 = time.monotonic()
+    os.kill(pid, signal.SIGSTOP)
+    new = run.wait_for("a new pid of a", lambda: run.pids().get("a") not in (None, pid) and run.pids()["a"], 10)
+    took = time.monotonic() - t0
+    check(took <= 1 + 1 + 2, f"the stopped a was restarted {took:.1f} s after SIGSTOP (limit 4 s)")
+    run.wait_line(rf"^\[launcher\] +a hung: liveliness lost for 1\.\d s; sending SIGKILL to process group {pid}$")
+    run.wait_line(rf"^\[launcher\] +a killed \(hung: liveliness lost for 1\.\d s\); restarting at once "
+                  rf"\(restart {restart}\)$")
+    run.wait_line(rf"^\[launcher\] +a restarted \(restart {restart}, cause: hung: liveliness lost for 1\.\d s\): "
+                  r"1\.\d\d s after the fault$")
+    run.wait_for("the stopped a to be gone", lambda: not alive(pid), 5)
+    return new
+
+
+def case_hang():
+    """A SIGSTOPped service reported lost is SIGKILLed and restarted within lost_grace_s + 2 s; a service slow
+    to start is left alone; one never reported alive is killed after startup_timeout_s (bounded by
+    max_restarts); the liveliness loss of a crashed service's predecessor does not kill its successor."""
+    with Box("hang") as box:
+        graph, bin_dir = hang_graph(box)
+        run = box.launch(graph=graph, bin_dir=bin_dir)
+        pids = run.wait_up("a", "slow", "mute")
+        run.wait_line(r"^\[launcher\] +a alive \(\d+\.\d s after its start\)$")
+        run.wait_line(r"^\[launcher\] +slow alive \([3-9]\.\d s after its start\)$")   # 3 s > lost_grace_s
+        second = sigstop_and_expect_restart(run, pids["a"], 1)
+
+        run.wait_for("the restarted a reported alive", lambda: run.output().count("[launcher] a alive (") == 2)
+        os.kill(second, signal.SIGKILL)   # a crash: its heartbeat goes stale one lease later, after the restart
+        run.wait_line(r"^\[launcher\] +a exited \(signal 9\); restarting in 0\.2 s \(restart 2\)$")
+        run.wait_line(r"^\[launcher\] +a: liveliness lost 1\.\d s after its previous process ended: taken to be "
+                      r"about that process \(ignored\)$", timeout=10)
+
+        run.wait_line(r"^\[launcher\] +mute hung: not reported alive within 6 s of its start; sending SIGKILL",
+                      timeout=15)
+        run.wait_line(r"^\[launcher\] +mute exited \(SIGKILLed, hung: not reported alive within 6 s of its start\); "
+                      r"not restarting \(max_restarts 1 reached\)$", timeout=15)
+        out = run.output()
+        check(run.log("slow").count("slow up ") == 1 and "slow hung" not in out, "the slow starter was killed")
+        check(out.count("a hung") == 1, "a was killed again after its crash restart:\n" + out)
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+        box.assert_nothing_left(pids=pids.values(), pgids=set(pids.values()))
+
+
+def case_monitor_restart():
+    """The monitor is restarted when it dies, and the new one detects hangs again."""
+    with Box("monitor-restart") as box:
+        graph, bin_dir = hang_graph(box, startup_timeout_s=None)
+        run = box.launch(graph=graph, bin_dir=bin_dir)
+        pids = run.wait_up("a", "slow", "mute")
+        first = int(run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\)").group(1))
+        run.wait_line(r"^\[launcher\] +a alive ")
+        os.kill(first, signal.SIGKILL)
+        run.wait_line(r"^\[launcher\] +monitor exited \(signal 9\); restarting in 0\.5 s \(restart 1\); "
+                      r"no hang detection meanwhile$")
+        m = run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\).*\n\[launcher\] +monitor restarted "
+                          r"\(restart 1, cause: signal 9\): 0\.[5-9]\d s after the fault$")
+        check(int(m.group(1)) != first and not alive(first), "the monitor was not replaced")
+        check(re.search(r"^\[monitor\] +fake monitor up", run.output(), re.M), "monitor output not on the console")
+        time.sleep(0.5)   # the new monitor has seen a alive
+        sigstop_and_expect_restart(run, pids["a"], 1)
+        check("mute hung" not in run.output(), "startup_timeout_s null must never kill")
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+        check(re.search(r"^\[launcher\] +monitor stopped \(", run.output(), re.M), "the monitor was not stopped")
+        box.assert_nothing_left(pids=[*pids.values(), first], pgids=set(pids.values()))
 
 
 def rt_permitted(priority):

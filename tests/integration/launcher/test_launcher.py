@@ -662,36 +662,74 @@ def case_bad_graph():
         ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
     ]
     with Box("bad-graph") as box:
-        with open(os.path.join(box.tmp, "plain.txt"), "w") as f:
-            f.write("not a program\n")
-        failures = []
-        for i, (what, content, args, fragment) in enumerate(cases):
-            path = os.path.join(box.tmp, f"graph{i}.json")
-            if content is not None:
-                with open(path, "w") as f:
-                    f.write(content if isinstance(content, str) else json.dumps(content))
-            log_dir, pid_file = os.path.join(box.tmp, f"logs{i}"), os.path.join(box.tmp, f"pids{i}")
-            argv = [LAUNCHER, "--graph", path, "--bin-dir", HERE, "--log-dir", log_dir, "--pid-file", pid_file]
-            argv += [a.replace("{tmp}", box.tmp) for a in args]
-            res = subprocess.run(argv, capture_output=True, text=True, timeout=30, stdin=subprocess.DEVNULL,
-                                 env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
-            err = res.stderr.splitlines()
-            if not (res.returncode == 2 and len(err) == 1 and err[0].startswith("gnc-launch: error: ")
-                    and fragment in err[0] and not res.stdout and not os.path.exists(log_dir)
-                    and not os.path.exists(pid_file)):
-                failures.append(f"{what}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r} "
-                                f"(expected rc 2 and one line containing {fragment!r})")
-        check(not failures, "\n".join(failures))
-        box.assert_nothing_left()
+        expect_usage_errors(box, cases)
+
+
+def expect_usage_errors(box, cases):
+    """Each (what, graph content, extra args, fragment) must give exit code 2 and exactly one
+    'gnc-launch: error:' line containing fragment, with nothing started and no log dir or pid file made."""
+    with open(os.path.join(box.tmp, "plain.txt"), "w") as f:
+        f.write("not a program\n")
+    failures = []
+    for i, (what, content, args, fragment) in enumerate(cases):
+        path = os.path.join(box.tmp, f"graph{i}.json")
+        if content is not None:
+            with open(path, "w") as f:
+                f.write(content if isinstance(content, str) else json.dumps(content))
+        log_dir, pid_file = os.path.join(box.tmp, f"logs{i}"), os.path.join(box.tmp, f"pids{i}")
+        argv = [LAUNCHER, "--graph", path, "--bin-dir", HERE, "--log-dir", log_dir, "--pid-file", pid_file]
+        argv += [a.replace("{tmp}", box.tmp) for a in args]
+        res = subprocess.run(argv, capture_output=True, text=True, timeout=30, stdin=subprocess.DEVNULL,
+                             env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
+        err = res.stderr.splitlines()
+        if not (res.returncode == 2 and len(err) == 1 and err[0].startswith("gnc-launch: error: ")
+                and fragment in err[0] and not res.stdout and not os.path.exists(log_dir)
+                and not os.path.exists(pid_file)):
+            failures.append(f"{what}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r} "
+                            f"(expected rc 2 and one line containing {fragment!r})")
+    check(not failures, "\n".join(failures))
+    box.assert_nothing_left()
+
+
+def case_bad_monitor():
+    """The graph file's 'monitor' object is validated like the services: exit code 2, one line naming the key."""
+    ok = {"name": "a", "executable": "fake_service.py"}
+    monitor = {"executable": "fake_monitor.py", "args": ["--domain", "{domain}", "watch"]}
+
+    def graph(**changes):
+        return {"services": [ok], "monitor": dict(monitor, **changes)}
+
+    cases = [
+        ("not an object", {"services": [ok], "monitor": ["fake_monitor.py"]}, [], "monitor: must be an object"),
+        ("unknown key", graph(grace_s=1), [], "unknown key 'monitor.grace_s' (allowed: args, executable"),
+        ("no executable", {"services": [ok], "monitor": {"args": []}}, [],
+         "missing required key 'monitor.executable'"),
+        ("executable number", graph(executable=3), [], "'monitor.executable' must be a non-empty string"),
+        ("args string", graph(args="watch --json"), [], "'monitor.args' must be a list of strings"),
+        ("placeholder", graph(args=["{bindir}/x"]), [], "unknown placeholder '{bindir}' in monitor.args"),
+        ("grace string", graph(lost_grace_s="2"), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("grace zero", graph(lost_grace_s=0), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("grace bool", graph(lost_grace_s=True), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("startup negative", graph(startup_timeout_s=-1), [],
+         "'monitor.startup_timeout_s' must be a number of seconds > 0 or null (none)"),
+        ("stale null", graph(stale_lost_s=None), [], "'monitor.stale_lost_s' must be a number of seconds > 0"),
+        ("missing exe", graph(executable="no-such-monitor"), [],
+         "monitor: executable " + os.path.join(HERE, "no-such-monitor") + " not found"),
+        ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
+    ]
+    with Box("bad-monitor") as box:
+        expect_usage_errors(box, cases)
 
 
 def case_default_graph():
-    """deploy/graph/default.json starts DESIGN §2's services (fakes under their names) with the right args."""
+    """deploy/graph/default.json starts DESIGN §2's services (fakes under their names) with the right args, each
+    with the launch's state dir, and gnc-ground (the fake monitor) as the liveliness monitor."""
     with Box("default-graph") as box:
         bin_dir = os.path.join(box.tmp, "bin")
         os.makedirs(bin_dir)
         for exe in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner"):
             os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, exe))
+        os.symlink(os.path.join(HERE, "fake_monitor.py"), os.path.join(bin_dir, "gnc-ground"))
         default = os.path.join(REPO, "deploy", "graph", "default.json")
         # the scenario lists the running services, then waits (bounded) until the fakes have printed their args
         script = ('cat "$GNC_PID_FILE"; for i in $(seq 200); do n=0; '
@@ -712,12 +750,21 @@ def case_default_graph():
         check("extra=--initial-attitude +XVV" in run.log("actuator-sim"), "actuator-sim args wrong")
         started = [m.group(1) for m in re.finditer(r"^\[launcher\] +(\S+) started", out, re.M)]
         check(started[-1] == "ephemeris", f"the clock master must start last (after its readers): {started}")
+        state = os.path.join(run.log_dir, "state")
+        for name in ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner"):
+            check(f" --state-dir {state}" in run.log(name) and "restored count=0" in run.log(name),
+                  f"{name} did not get --state-dir {state}: " + run.log(name)[:400])
+        check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): {re.escape(bin_dir)}/gnc-ground --domain 97 "
+                        r"watch --alarms --json$", out, re.M), "the monitor is not gnc-ground watch --alarms --json")
+        check("hang detection: a service lost for 2 s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
+              "attitude-planner, ephemeris)" in out, "hang detection not on for the four flight services")
 
         os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, "gnc-rendezvous-planner"))
         full = box.launch("--run-after", 'cat "$GNC_PID_FILE"', graph=default, bin_dir=bin_dir, name="full")
         check(full.wait() == 0, f"exit code {full.proc.returncode}, expected 0")
         check("rendezvous-planner" in [line.split()[0] for line in service_lines(full.output(), "scenario")],
               "rendezvous-planner not started although its executable exists")
+        check("restored count=0" in full.log("rendezvous-planner"), "rendezvous-planner did not get --state-dir")
         box.assert_nothing_left()
 
 

@@ -582,6 +582,7 @@ def case_monitor_restart():
                           r"\(restart 1, cause: signal 9\): 0\.[5-9]\d s after the fault$")
         check(int(m.group(1)) != first and not alive(first), "the monitor was not replaced")
         check(re.search(r"^\[monitor\] +fake monitor up", run.output(), re.M), "monitor output not on the console")
+        check(re.search(r"^fake monitor up pid=\d+$", run.log("monitor"), re.M), "monitor output not in monitor.log")
         time.sleep(0.5)   # the new monitor has seen a alive
         sigstop_and_expect_restart(run, pids["a"], 1)
         check("mute hung" not in run.output(), "startup_timeout_s null must never kill")

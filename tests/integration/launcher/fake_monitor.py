@@ -6,7 +6,7 @@ one "writer". Like the real monitor, this prints {"event":"liveliness","service"
 is first seen fresh (or fresh again), and "alive":false once its file is older than --lease-s (a stopped or dead
 process stops touching it: a dead one is reported lost too, one lease after its death, as DDS does). Other
 arguments (--domain N watch --alarms --json) are accepted and ignored. It also prints lines the launcher must
-ignore: plain text and JSON that is no liveliness event.
+ignore: after every "alive": true, a line that is not JSON and an "alarm" event that would read as a loss.
 """
 import argparse
 import json
@@ -42,6 +42,9 @@ def scan(directory, lease_s, writers):
         if writers.get(name) != fresh:
             writers[name] = fresh
             emit({"event": "liveliness", "service": m.group(1), "alive": fresh})
+            if fresh:
+                os.write(sys.stdout.fileno(), b"{not json\n")
+                emit({"event": "alarm", "service": m.group(1), "alive": False})
 
 
 def main():
@@ -51,7 +54,6 @@ def main():
     p.add_argument("--period", type=float, default=0.1)
     opts, _ = p.parse_known_args()
     os.write(sys.stdout.fileno(), f"fake monitor up pid={os.getpid()}\n".encode())
-    emit({"event": "alarm", "service": "fake-a", "alive": False})
     writers = {}
     while True:
         if opts.heartbeat_dir:

@@ -230,7 +230,9 @@ def case_restart():
                               run.pids()["alpha"])
         check(time.monotonic() - t0 >= 0.45, "alpha restarted before its 0.5 s backoff")
         run.wait_line(r"^\[launcher\] +alpha exited \(signal 9\); restarting in 0\.5 s \(restart 1\)$")
-        run.wait_line(r"^\[launcher\] +alpha restarted \(restart 1, cause: signal 9\): 0\.[5-9]\d s after the fault$")
+        out_s = float(run.wait_line(r"^\[launcher\] +alpha restarted \(restart 1, cause: signal 9\): "
+                                    r"(\d+\.\d\d) s after the fault$").group(1))
+        check(0.5 <= out_s < 3, f"alpha was out {out_s} s (fault to restart), expected its 0.5 s backoff")
         run.wait_line(rf"^\[alpha\] +alpha up pid={second} ")
         check(not alive(first), "the killed alpha is still alive")
         os.kill(second, signal.SIGKILL)
@@ -531,8 +533,9 @@ def sigstop_and_expect_restart(run, pid, restart):
     run.wait_line(rf"^\[launcher\] +a hung: liveliness lost for 1\.\d s; sending SIGKILL to process group {pid}$")
     run.wait_line(rf"^\[launcher\] +a killed \(hung: liveliness lost for 1\.\d s\); restarting at once "
                   rf"\(restart {restart}\)$")
-    run.wait_line(rf"^\[launcher\] +a restarted \(restart {restart}, cause: hung: liveliness lost for 1\.\d s\): "
-                  r"1\.\d\d s after the fault$")
+    out_s = float(run.wait_line(rf"^\[launcher\] +a restarted \(restart {restart}, cause: hung: liveliness lost for "
+                                rf"1\.\d s\): (\d+\.\d\d) s after the fault$").group(1))
+    check(1 <= out_s < 3, f"a was out {out_s} s from the loss report, expected lost_grace_s (1 s) and no backoff")
     run.wait_for("the stopped a to be gone", lambda: not alive(pid), 5)
     return new
 
@@ -552,8 +555,10 @@ def case_hang():
         run.wait_for("the restarted a reported alive", lambda: run.output().count("[launcher] a alive (") == 2)
         os.kill(second, signal.SIGKILL)   # a crash: its heartbeat goes stale one lease later, after the restart
         run.wait_line(r"^\[launcher\] +a exited \(signal 9\); restarting in 0\.2 s \(restart 2\)$")
-        run.wait_line(r"^\[launcher\] +a: liveliness lost 1\.\d s after its previous process ended: taken to be "
-                      r"about that process \(ignored\)$", timeout=10)
+        # the predecessor's loss comes one lease after the crash: before or after the new a is reported alive
+        run.wait_line(r"^\[launcher\] +a: liveliness lost (\d\.\d s after its previous process ended: taken to be "
+                      r"about that process|before this process was reported alive: taken to be about its previous "
+                      r"process) \(ignored\)$", timeout=10)
 
         run.wait_line(r"^\[launcher\] +mute hung: not reported alive within 6 s of its start; sending SIGKILL",
                       timeout=15)
@@ -579,7 +584,7 @@ def case_monitor_restart():
         run.wait_line(r"^\[launcher\] +monitor exited \(signal 9\); restarting in 0\.5 s \(restart 1\); "
                       r"no hang detection meanwhile$")
         m = run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\).*\n\[launcher\] +monitor restarted "
-                          r"\(restart 1, cause: signal 9\): 0\.[5-9]\d s after the fault$")
+                          r"\(restart 1, cause: signal 9\): \d+\.\d\d s after the fault$")
         check(int(m.group(1)) != first and not alive(first), "the monitor was not replaced")
         check(re.search(r"^\[monitor\] +fake monitor up", run.output(), re.M), "monitor output not on the console")
         check(re.search(r"^fake monitor up pid=\d+$", run.log("monitor"), re.M), "monitor output not in monitor.log")

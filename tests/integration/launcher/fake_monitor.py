@@ -5,7 +5,7 @@ Fake services started with --heartbeat-dir touch DIR/<executable>.<pid>.alive at
 one "writer". Like the real monitor, this prints {"event":"liveliness","service":...,"alive":true} when a writer
 is first seen fresh (or fresh again), and "alive":false once its file is older than --lease-s (a stopped or dead
 process stops touching it: a dead one is reported lost too, one lease after its death, as DDS does). Other
-arguments (--domain N watch --alarms --json) are accepted and ignored. It also prints lines the launcher must
+arguments (--domain N watch --alarms --json) are accepted and ignored. --with-pid adds the writer's "pid". It also prints lines the launcher must
 ignore: after every "alive": true, a line that is not JSON and an "alarm" event that would read as a loss.
 """
 import argparse
@@ -22,7 +22,7 @@ def emit(obj):
     os.write(sys.stdout.fileno(), (json.dumps(obj) + "\n").encode())
 
 
-def scan(directory, lease_s, writers):
+def scan(directory, lease_s, with_pid, writers):
     """Report every writer whose freshness changed since the last scan."""
     try:
         names = os.listdir(directory)
@@ -41,7 +41,8 @@ def scan(directory, lease_s, writers):
             continue   # a writer that died before this monitor started: never seen, never reported
         if writers.get(name) != fresh:
             writers[name] = fresh
-            emit({"event": "liveliness", "service": m.group(1), "alive": fresh})
+            event = {"event": "liveliness", "service": m.group(1), "alive": fresh}
+            emit(dict(event, pid=int(m.group(2))) if with_pid else event)
             if fresh:
                 os.write(sys.stdout.fileno(), b"{not json\n")
                 emit({"event": "alarm", "service": m.group(1), "alive": False})
@@ -52,12 +53,13 @@ def main():
     p.add_argument("--heartbeat-dir")
     p.add_argument("--lease-s", type=float, default=1.0)
     p.add_argument("--period", type=float, default=0.1)
+    p.add_argument("--with-pid", action="store_true")
     opts, _ = p.parse_known_args()
     os.write(sys.stdout.fileno(), f"fake monitor up pid={os.getpid()}\n".encode())
     writers = {}
     while True:
         if opts.heartbeat_dir:
-            scan(opts.heartbeat_dir, opts.lease_s, writers)
+            scan(opts.heartbeat_dir, opts.lease_s, opts.with_pid, writers)
         time.sleep(opts.period)
 
 

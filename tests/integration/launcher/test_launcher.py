@@ -500,9 +500,10 @@ def case_config_error():
         box.assert_nothing_left()
 
 
-def hang_graph(box, startup_timeout_s=6):
+def hang_graph(box, startup_timeout_s=6, with_pid=False):
     """Fake services under their own executable names (the monitor names services by executable), a fake
-    monitor turning their heartbeats into liveliness events, lease 1 s, lost_grace_s 1 s."""
+    monitor turning their heartbeats into liveliness events (with the process's pid if with_pid), lease 1 s,
+    lost_grace_s 1 s."""
     bin_dir = os.path.join(box.tmp, "bin")
     os.makedirs(bin_dir)
     for exe, target in (("fake-a", "fake_service.py"), ("fake-slow", "fake_service.py"),
@@ -510,7 +511,8 @@ def hang_graph(box, startup_timeout_s=6):
         os.symlink(os.path.join(HERE, target), os.path.join(bin_dir, exe))
     beats = ["--heartbeat-dir", "{log_dir}/heartbeats", "--period", "0.1"]
     graph = write_graph(box, {
-        "monitor": {"executable": "fake-monitor", "args": ["--heartbeat-dir", "{log_dir}/heartbeats", "--lease-s", "1"],
+        "monitor": {"executable": "fake-monitor",
+                    "args": ["--heartbeat-dir", "{log_dir}/heartbeats", "--lease-s", "1"] + ["--with-pid"] * with_pid,
                     "lost_grace_s": 1.0, "startup_timeout_s": startup_timeout_s, "stale_lost_s": 2.0},
         "services": [
             {"name": "a", "executable": "fake-a", "args": ["--name", "a", *beats],
@@ -573,9 +575,10 @@ def case_hang():
 
 
 def case_monitor_restart():
-    """The monitor is restarted when it dies, and the new one detects hangs again."""
+    """The monitor is restarted when it dies, and the new one detects hangs again; events carrying a pid apply
+    to that process only (a crashed predecessor's loss is ignored without any time window)."""
     with Box("monitor-restart") as box:
-        graph, bin_dir = hang_graph(box, startup_timeout_s=None)
+        graph, bin_dir = hang_graph(box, startup_timeout_s=None, with_pid=True)
         run = box.launch(graph=graph, bin_dir=bin_dir)
         pids = run.wait_up("a", "slow", "mute")
         first = int(run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\)").group(1))
@@ -589,8 +592,16 @@ def case_monitor_restart():
         check(re.search(r"^\[monitor\] +fake monitor up", run.output(), re.M), "monitor output not on the console")
         check(re.search(r"^fake monitor up pid=\d+$", run.log("monitor"), re.M), "monitor output not in monitor.log")
         time.sleep(0.5)   # the new monitor has seen a alive
-        sigstop_and_expect_restart(run, pids["a"], 1)
-        check("mute hung" not in run.output(), "startup_timeout_s null must never kill")
+        second = sigstop_and_expect_restart(run, pids["a"], 1)
+        run.wait_for("the restarted a reported alive", lambda: run.output().count("[launcher] a alive (") == 2)
+        os.kill(second, signal.SIGKILL)   # its loss, one lease later, names its own pid: not the successor's
+        run.wait_line(r"^\[launcher\] +a restarted \(restart 2, cause: signal 9\)")
+        run.wait_line(r"^\[monitor\] +.*\"alive\": false, \"pid\": %d\}$" % second)
+        time.sleep(0.3)
+        out = run.output()
+        check(out.count("a liveliness lost;") == 1 and "(ignored)" not in out,
+              "a loss report for another pid was applied to a:\n" + out)
+        check("mute hung" not in out, "startup_timeout_s null must never kill")
         run.signal(signal.SIGTERM)
         check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
         check(re.search(r"^\[launcher\] +monitor stopped \(", run.output(), re.M), "the monitor was not stopped")

@@ -78,8 +78,9 @@ class Box:
         if exc_type is not None:
             for run in self.runs:
                 lines = run.output().splitlines()
-                if len(lines) > 120:
-                    lines = lines[:40] + [f"... ({len(lines) - 120} lines left out)"] + lines[-80:]
+                if len(lines) > 120:   # the launcher's own lines in full, the services' last ones
+                    ours = [line for line in lines[:-40] if line.startswith(("[launcher]", "[monitor]"))]
+                    lines = ours + [f"... (other lines left out; the last 40:)"] + lines[-40:]
                 sys.stderr.write(f"---- launcher output ({' '.join(run.argv[1:])}):\n" + "\n".join(lines) + "\n")
         left = self.kill_marked()
         shutil.rmtree(self.tmp, ignore_errors=True)
@@ -229,6 +230,9 @@ def case_restart():
                               run.pids()["alpha"])
         check(time.monotonic() - t0 >= 0.45, "alpha restarted before its 0.5 s backoff")
         run.wait_line(r"^\[launcher\] +alpha exited \(signal 9\); restarting in 0\.5 s \(restart 1\)$")
+        out_s = float(run.wait_line(r"^\[launcher\] +alpha restarted \(restart 1, cause: signal 9\): "
+                                    r"(\d+\.\d\d) s after the fault$").group(1))
+        check(0.5 <= out_s < 3, f"alpha was out {out_s} s (fault to restart), expected its 0.5 s backoff")
         run.wait_line(rf"^\[alpha\] +alpha up pid={second} ")
         check(not alive(first), "the killed alpha is still alive")
         os.kill(second, signal.SIGKILL)
@@ -428,6 +432,182 @@ def case_run_after():
         box.assert_nothing_left()
 
 
+def write_graph(box, doc, name="graph.json"):
+    path = os.path.join(box.tmp, name)
+    with open(path, "w") as f:
+        json.dump(doc, f)
+    return path
+
+
+def case_state_dir():
+    """{state_dir} is <log-dir>/state by default, emptied at every launch, kept across a restart within one,
+    and kept with --resume; a foreign non-empty --state-dir is refused rather than emptied."""
+    with Box("state-dir") as box:
+        run = box.launch()
+        state = os.path.join(run.log_dir, "state")
+        run.wait_line(rf"^\[launcher\] +state in {re.escape(state)} \(fresh: emptied\)$")
+        first = run.wait_up("alpha")["alpha"]
+        run.wait_line(r"^\[alpha\] +alpha restored count=0$")
+        check(os.path.isfile(os.path.join(state, "alpha.count")), "alpha's state file is not in <log-dir>/state")
+        os.kill(first, signal.SIGKILL)
+        run.wait_line(r"^\[alpha\] +alpha restored count=1$")   # the restarted alpha found its state
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+
+        again = box.launch("--log-dir", run.log_dir, name="again")
+        again.wait_line(r"^\[alpha\] +alpha restored count=0$")   # a new launch never restores an old run's state
+        again.signal(signal.SIGTERM)
+        check(again.wait() == 0, f"second launch: exit code {again.proc.returncode}, expected 0")
+
+        resumed = box.launch("--log-dir", run.log_dir, "--resume", name="resumed")
+        resumed.wait_line(r"^\[launcher\] +state in .* \(resumed: 1 entry kept\)$")
+        resumed.wait_line(r"^\[alpha\] +alpha restored count=1$")
+        resumed.signal(signal.SIGTERM)
+        check(resumed.wait() == 0, f"--resume launch: exit code {resumed.proc.returncode}, expected 0")
+
+        foreign = os.path.join(box.tmp, "foreign")
+        os.makedirs(foreign)
+        with open(os.path.join(foreign, "precious"), "w") as f:
+            f.write("not the launcher's\n")
+        for args, fragment in ((["--state-dir", foreign], "not a gnc-launch state directory"),
+                               (["--resume"], "--resume needs the --state-dir")):
+            res = subprocess.run([LAUNCHER, "--graph", GRAPH, "--bin-dir", HERE, *args], capture_output=True,
+                                 text=True, timeout=30, stdin=subprocess.DEVNULL,
+                                 env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
+            check(res.returncode == 2 and fragment in res.stderr and not res.stdout,
+                  f"{args}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r}")
+        check(os.path.exists(os.path.join(foreign, "precious")), "a foreign state dir was emptied")
+        box.assert_nothing_left()
+
+
+def case_config_error():
+    """A service exiting with code 2 is not restarted: the graph is stopped cleanly, one line names the service,
+    its code and its last output, and the launcher exits 3."""
+    with Box("config-error") as box:
+        run = box.launch("--set", "oneshot.exit-code=2", "--set", "oneshot.exit-message=error: no such option --frob")
+        check(run.wait() == 3, f"exit code {run.proc.returncode}, expected 3")
+        out = run.output()
+        lines = [l for l in out.splitlines() if "configuration error: " in l]
+        check(len(lines) == 1 and re.fullmatch(
+            r"\[launcher\] +configuration error: oneshot exited with code 2, not restarted; its last output: "
+            r".*oneshot exiting with code 2 \| error: no such option --frob", lines[0]), f"error line: {lines}")
+        check(re.search(r"^\[launcher\] +configuration error in oneshot: stopping \d+ process group\(s\)$", out, re.M),
+              "the graph was not stopped")
+        check(run.log("oneshot").count("oneshot up ") == 1, "oneshot (exit 2) was restarted")
+        for name in ("alpha", "beta"):
+            check(re.search(rf"^\[launcher\] +{name} stopped \(", out, re.M), f"{name} was not stopped")
+        check("SIGKILL" not in out, "the stop was not clean")
+        box.assert_nothing_left()
+
+
+def hang_graph(box, startup_timeout_s=6, with_pid=False):
+    """Fake services under their own executable names (the monitor names services by executable), a fake
+    monitor turning their heartbeats into liveliness events (with the process's pid if with_pid), lease 1 s,
+    lost_grace_s 1 s."""
+    bin_dir = os.path.join(box.tmp, "bin")
+    os.makedirs(bin_dir)
+    for exe, target in (("fake-a", "fake_service.py"), ("fake-slow", "fake_service.py"),
+                        ("fake-mute", "fake_service.py"), ("fake-monitor", "fake_monitor.py")):
+        os.symlink(os.path.join(HERE, target), os.path.join(bin_dir, exe))
+    beats = ["--heartbeat-dir", "{log_dir}/heartbeats", "--period", "0.1"]
+    graph = write_graph(box, {
+        "monitor": {"executable": "fake-monitor",
+                    "args": ["--heartbeat-dir", "{log_dir}/heartbeats", "--lease-s", "1"] + ["--with-pid"] * with_pid,
+                    "lost_grace_s": 1.0, "startup_timeout_s": startup_timeout_s, "stale_lost_s": 2.0},
+        "services": [
+            {"name": "a", "executable": "fake-a", "args": ["--name", "a", *beats],
+             "restart": {"backoff_initial_s": 0.2, "backoff_max_s": 0.2}},   # restarted before its lease ends
+            {"name": "slow", "executable": "fake-slow", "args": ["--name", "slow", *beats, "--alive-after", "3"]},
+            {"name": "mute", "executable": "fake-mute", "args": ["--name", "mute", *beats, "--alive-after", "1e9"],
+             "restart": {"max_restarts": 1}},
+        ]})
+    return graph, bin_dir
+
+
+def sigstop_and_expect_restart(run, pid, restart):
+    """SIGSTOP service a: reported lost one lease (1 s) later, SIGKILLed lost_grace_s (1 s) after that and
+    restarted at once: a new pid within lease + lost_grace_s + 2 s."""
+    t0 = time.monotonic()
+    os.kill(pid, signal.SIGSTOP)
+    new = run.wait_for("a new pid of a", lambda: run.pids().get("a") not in (None, pid) and run.pids()["a"], 10)
+    took = time.monotonic() - t0
+    check(took <= 1 + 1 + 2, f"the stopped a was restarted {took:.1f} s after SIGSTOP (limit 4 s)")
+    run.wait_line(rf"^\[launcher\] +a hung: liveliness lost for 1\.\d s; sending SIGKILL to process group {pid}$")
+    run.wait_line(rf"^\[launcher\] +a killed \(hung: liveliness lost for 1\.\d s\); restarting at once "
+                  rf"\(restart {restart}\)$")
+    out_s = float(run.wait_line(rf"^\[launcher\] +a restarted \(restart {restart}, cause: hung: liveliness lost for "
+                                rf"1\.\d s\): (\d+\.\d\d) s after the fault$").group(1))
+    check(1 <= out_s < 3, f"a was out {out_s} s from the loss report, expected lost_grace_s (1 s) and no backoff")
+    run.wait_for("the stopped a to be gone", lambda: not alive(pid), 5)
+    return new
+
+
+def case_hang():
+    """A SIGSTOPped service reported lost is SIGKILLed and restarted within lost_grace_s + 2 s; a service slow
+    to start is left alone; one never reported alive is killed after startup_timeout_s (bounded by
+    max_restarts); the liveliness loss of a crashed service's predecessor does not kill its successor."""
+    with Box("hang") as box:
+        graph, bin_dir = hang_graph(box)
+        run = box.launch(graph=graph, bin_dir=bin_dir)
+        pids = run.wait_up("a", "slow", "mute")
+        run.wait_line(r"^\[launcher\] +a alive \(\d+\.\d s after its start\)$")
+        run.wait_line(r"^\[launcher\] +slow alive \([3-9]\.\d s after its start\)$")   # 3 s > lost_grace_s
+        second = sigstop_and_expect_restart(run, pids["a"], 1)
+
+        run.wait_for("the restarted a reported alive", lambda: run.output().count("[launcher] a alive (") == 2)
+        os.kill(second, signal.SIGKILL)   # a crash: its heartbeat goes stale one lease later, after the restart
+        run.wait_line(r"^\[launcher\] +a exited \(signal 9\); restarting in 0\.2 s \(restart 2\)$")
+        # the predecessor's loss comes one lease after the crash: before or after the new a is reported alive
+        run.wait_line(r"^\[launcher\] +a: liveliness lost (\d\.\d s after its previous process ended: taken to be "
+                      r"about that process|before this process was reported alive: taken to be about its previous "
+                      r"process) \(ignored\)$", timeout=10)
+
+        run.wait_line(r"^\[launcher\] +mute hung: not reported alive within 6 s of its start; sending SIGKILL",
+                      timeout=15)
+        run.wait_line(r"^\[launcher\] +mute exited \(SIGKILLed, hung: not reported alive within 6 s of its start\); "
+                      r"not restarting \(max_restarts 1 reached\)$", timeout=15)
+        out = run.output()
+        check(run.log("slow").count("slow up ") == 1 and "slow hung" not in out, "the slow starter was killed")
+        check(out.count("a hung") == 1, "a was killed again after its crash restart:\n" + out)
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+        box.assert_nothing_left(pids=pids.values(), pgids=set(pids.values()))
+
+
+def case_monitor_restart():
+    """The monitor is restarted when it dies, and the new one detects hangs again; events carrying a pid apply
+    to that process only (a crashed predecessor's loss is ignored without any time window)."""
+    with Box("monitor-restart") as box:
+        graph, bin_dir = hang_graph(box, startup_timeout_s=None, with_pid=True)
+        run = box.launch(graph=graph, bin_dir=bin_dir)
+        pids = run.wait_up("a", "slow", "mute")
+        first = int(run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\)").group(1))
+        run.wait_line(r"^\[launcher\] +a alive ")
+        os.kill(first, signal.SIGKILL)
+        run.wait_line(r"^\[launcher\] +monitor exited \(signal 9\); restarting in 0\.5 s \(restart 1\); "
+                      r"no hang detection meanwhile$")
+        m = run.wait_line(r"^\[launcher\] +monitor started \(pid (\d+)\).*\n\[launcher\] +monitor restarted "
+                          r"\(restart 1, cause: signal 9\): \d+\.\d\d s after the fault$")
+        check(int(m.group(1)) != first and not alive(first), "the monitor was not replaced")
+        check(re.search(r"^\[monitor\] +fake monitor up", run.output(), re.M), "monitor output not on the console")
+        check(re.search(r"^fake monitor up pid=\d+$", run.log("monitor"), re.M), "monitor output not in monitor.log")
+        time.sleep(0.5)   # the new monitor has seen a alive
+        second = sigstop_and_expect_restart(run, pids["a"], 1)
+        run.wait_for("the restarted a reported alive", lambda: run.output().count("[launcher] a alive (") == 2)
+        os.kill(second, signal.SIGKILL)   # its loss, one lease later, names its own pid: not the successor's
+        run.wait_line(r"^\[launcher\] +a restarted \(restart 2, cause: signal 9\)")
+        run.wait_line(r"^\[monitor\] +.*\"alive\": false, \"pid\": %d\}$" % second)
+        time.sleep(0.3)
+        out = run.output()
+        check(out.count("a liveliness lost;") == 1 and "(ignored)" not in out,
+              "a loss report for another pid was applied to a:\n" + out)
+        check("mute hung" not in out, "startup_timeout_s null must never kill")
+        run.signal(signal.SIGTERM)
+        check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
+        check(re.search(r"^\[launcher\] +monitor stopped \(", run.output(), re.M), "the monitor was not stopped")
+        box.assert_nothing_left(pids=[*pids.values(), first], pgids=set(pids.values()))
+
+
 def rt_permitted(priority):
     """Whether this process may use SCHED_FIFO (root without CAP_SYS_NICE in a container may not)."""
     try:
@@ -499,36 +679,74 @@ def case_bad_graph():
         ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
     ]
     with Box("bad-graph") as box:
-        with open(os.path.join(box.tmp, "plain.txt"), "w") as f:
-            f.write("not a program\n")
-        failures = []
-        for i, (what, content, args, fragment) in enumerate(cases):
-            path = os.path.join(box.tmp, f"graph{i}.json")
-            if content is not None:
-                with open(path, "w") as f:
-                    f.write(content if isinstance(content, str) else json.dumps(content))
-            log_dir, pid_file = os.path.join(box.tmp, f"logs{i}"), os.path.join(box.tmp, f"pids{i}")
-            argv = [LAUNCHER, "--graph", path, "--bin-dir", HERE, "--log-dir", log_dir, "--pid-file", pid_file]
-            argv += [a.replace("{tmp}", box.tmp) for a in args]
-            res = subprocess.run(argv, capture_output=True, text=True, timeout=30, stdin=subprocess.DEVNULL,
-                                 env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
-            err = res.stderr.splitlines()
-            if not (res.returncode == 2 and len(err) == 1 and err[0].startswith("gnc-launch: error: ")
-                    and fragment in err[0] and not res.stdout and not os.path.exists(log_dir)
-                    and not os.path.exists(pid_file)):
-                failures.append(f"{what}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r} "
-                                f"(expected rc 2 and one line containing {fragment!r})")
-        check(not failures, "\n".join(failures))
-        box.assert_nothing_left()
+        expect_usage_errors(box, cases)
+
+
+def expect_usage_errors(box, cases):
+    """Each (what, graph content, extra args, fragment) must give exit code 2 and exactly one
+    'gnc-launch: error:' line containing fragment, with nothing started and no log dir or pid file made."""
+    with open(os.path.join(box.tmp, "plain.txt"), "w") as f:
+        f.write("not a program\n")
+    failures = []
+    for i, (what, content, args, fragment) in enumerate(cases):
+        path = os.path.join(box.tmp, f"graph{i}.json")
+        if content is not None:
+            with open(path, "w") as f:
+                f.write(content if isinstance(content, str) else json.dumps(content))
+        log_dir, pid_file = os.path.join(box.tmp, f"logs{i}"), os.path.join(box.tmp, f"pids{i}")
+        argv = [LAUNCHER, "--graph", path, "--bin-dir", HERE, "--log-dir", log_dir, "--pid-file", pid_file]
+        argv += [a.replace("{tmp}", box.tmp) for a in args]
+        res = subprocess.run(argv, capture_output=True, text=True, timeout=30, stdin=subprocess.DEVNULL,
+                             env=dict(os.environ, **{MARKER_VAR: box.marker.decode()}))
+        err = res.stderr.splitlines()
+        if not (res.returncode == 2 and len(err) == 1 and err[0].startswith("gnc-launch: error: ")
+                and fragment in err[0] and not res.stdout and not os.path.exists(log_dir)
+                and not os.path.exists(pid_file)):
+            failures.append(f"{what}: rc={res.returncode} stdout={res.stdout!r} stderr={res.stderr!r} "
+                            f"(expected rc 2 and one line containing {fragment!r})")
+    check(not failures, "\n".join(failures))
+    box.assert_nothing_left()
+
+
+def case_bad_monitor():
+    """The graph file's 'monitor' object is validated like the services: exit code 2, one line naming the key."""
+    ok = {"name": "a", "executable": "fake_service.py"}
+    monitor = {"executable": "fake_monitor.py", "args": ["--domain", "{domain}", "watch"]}
+
+    def graph(**changes):
+        return {"services": [ok], "monitor": dict(monitor, **changes)}
+
+    cases = [
+        ("not an object", {"services": [ok], "monitor": ["fake_monitor.py"]}, [], "monitor: must be an object"),
+        ("unknown key", graph(grace_s=1), [], "unknown key 'monitor.grace_s' (allowed: args, executable"),
+        ("no executable", {"services": [ok], "monitor": {"args": []}}, [],
+         "missing required key 'monitor.executable'"),
+        ("executable number", graph(executable=3), [], "'monitor.executable' must be a non-empty string"),
+        ("args string", graph(args="watch --json"), [], "'monitor.args' must be a list of strings"),
+        ("placeholder", graph(args=["{bindir}/x"]), [], "unknown placeholder '{bindir}' in monitor.args"),
+        ("grace string", graph(lost_grace_s="2"), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("grace zero", graph(lost_grace_s=0), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("grace bool", graph(lost_grace_s=True), [], "'monitor.lost_grace_s' must be a number of seconds > 0"),
+        ("startup negative", graph(startup_timeout_s=-1), [],
+         "'monitor.startup_timeout_s' must be a number of seconds > 0 or null (none)"),
+        ("stale null", graph(stale_lost_s=None), [], "'monitor.stale_lost_s' must be a number of seconds > 0"),
+        ("missing exe", graph(executable="no-such-monitor"), [],
+         "monitor: executable " + os.path.join(HERE, "no-such-monitor") + " not found"),
+        ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
+    ]
+    with Box("bad-monitor") as box:
+        expect_usage_errors(box, cases)
 
 
 def case_default_graph():
-    """deploy/graph/default.json starts DESIGN §2's services (fakes under their names) with the right args."""
+    """deploy/graph/default.json starts DESIGN §2's services (fakes under their names) with the right args, each
+    with the launch's state dir, and gnc-ground (the fake monitor) as the liveliness monitor."""
     with Box("default-graph") as box:
         bin_dir = os.path.join(box.tmp, "bin")
         os.makedirs(bin_dir)
         for exe in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner"):
             os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, exe))
+        os.symlink(os.path.join(HERE, "fake_monitor.py"), os.path.join(bin_dir, "gnc-ground"))
         default = os.path.join(REPO, "deploy", "graph", "default.json")
         # the scenario lists the running services, then waits (bounded) until the fakes have printed their args
         script = ('cat "$GNC_PID_FILE"; for i in $(seq 200); do n=0; '
@@ -549,12 +767,21 @@ def case_default_graph():
         check("extra=--initial-attitude +XVV" in run.log("actuator-sim"), "actuator-sim args wrong")
         started = [m.group(1) for m in re.finditer(r"^\[launcher\] +(\S+) started", out, re.M)]
         check(started[-1] == "ephemeris", f"the clock master must start last (after its readers): {started}")
+        state = os.path.join(run.log_dir, "state")
+        for name in ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner"):
+            check(f" --state-dir {state}" in run.log(name) and "restored count=0" in run.log(name),
+                  f"{name} did not get --state-dir {state}: " + run.log(name)[:400])
+        check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): {re.escape(bin_dir)}/gnc-ground --domain 97 "
+                        r"watch --alarms --json$", out, re.M), "the monitor is not gnc-ground watch --alarms --json")
+        check("hang detection: a service lost for 2 s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
+              "attitude-planner, ephemeris)" in out, "hang detection not on for the four flight services")
 
         os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, "gnc-rendezvous-planner"))
         full = box.launch("--run-after", 'cat "$GNC_PID_FILE"', graph=default, bin_dir=bin_dir, name="full")
         check(full.wait() == 0, f"exit code {full.proc.returncode}, expected 0")
         check("rendezvous-planner" in [line.split()[0] for line in service_lines(full.output(), "scenario")],
               "rendezvous-planner not started although its executable exists")
+        check("restored count=0" in full.log("rendezvous-planner"), "rendezvous-planner did not get --state-dir")
         box.assert_nothing_left()
 
 

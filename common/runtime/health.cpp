@@ -2,6 +2,8 @@
 
 #include "bus/convert.hpp"
 
+#include <unistd.h>
+
 namespace gnc::runtime {
 
 HealthReporter::HealthReporter(bus::Bus& bus, std::string service) : writer_(bus, bus::kSystemHealth), service_(std::move(service)) {}
@@ -14,6 +16,7 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   gnc::ServiceHealth h;
   h.service(bus::bounded(service_, 32, "service"));
   h.header(bus::make_header(service_, ++seq_, last_tick_t_s, c.ticks));
+  h.pid(static_cast<std::uint32_t>(::getpid()));
   h.state(bus::bounded(state, 16, "state"));
   h.last_tick_t_s(last_tick_t_s);
   h.ticks(c.ticks);

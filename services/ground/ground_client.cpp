@@ -37,8 +37,8 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handle
         bus_, bus::kSystemHealth,
         [this](const gnc::ServiceHealth& h, const bus::fdds::SampleInfo& info) {
           events_.post([this, h, key = bus::handle_key(info.publication_handle)] {
-            const bool first = writer_service_.emplace(key, h.service().to_string()).second;
-            if (first && handlers_.liveliness) handlers_.liveliness(h.service().to_string(), true);
+            const bool first = writer_service_.emplace(key, WriterOf{h.service().to_string(), h.pid()}).second;
+            if (first && handlers_.liveliness) handlers_.liveliness(h.service().to_string(), true, h.pid());
             if (handlers_.health) handlers_.health(h);
           });
         },
@@ -47,7 +47,8 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handle
             // A writer that lost liveliness: report it by the service name its samples carried.
             if (c.alive_count_change < 0 && handlers_.liveliness) {
               const auto it = writer_service_.find(c.last_writer);
-              handlers_.liveliness(it == writer_service_.end() ? std::string("unknown service") : it->second, false);
+              if (it == writer_service_.end()) handlers_.liveliness("unknown service", false, 0);
+              else handlers_.liveliness(it->second.service, false, it->second.pid);
               if (it != writer_service_.end()) writer_service_.erase(it);
             }
           });

@@ -25,7 +25,8 @@ struct Handlers {
   std::function<void(const gnc::ManeuverPlan&)> plan;
   std::function<void(const gnc::ServiceHealth&)> health;
   std::function<void(const gnc::AttitudeState&)> attitude;
-  std::function<void(const std::string& service, bool alive)> liveliness;
+  // A service's system/health writer became alive (its first sample) or lost liveliness; pid from its samples.
+  std::function<void(const std::string& service, bool alive, std::uint32_t pid)> liveliness;
 };
 
 class GroundClient {
@@ -41,7 +42,11 @@ class GroundClient {
   bus::Bus& bus_;
   Handlers handlers_;
   runtime::EventQueue events_;  // the ground reads its results on the main thread
-  std::map<std::string, std::string> writer_service_;  // publication handle → service name (health)
+  struct WriterOf {
+    std::string service;
+    std::uint32_t pid = 0;
+  };
+  std::map<std::string, WriterOf> writer_service_;  // publication handle → service and process (health)
   std::unique_ptr<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>> command_writer_;
   std::unique_ptr<bus::Reader<gnc::CommandAck, gnc::CommandAckPubSubType>> ack_reader_;
   std::unique_ptr<bus::Reader<gnc::SsvAlarm, gnc::SsvAlarmPubSubType>> alarm_reader_;

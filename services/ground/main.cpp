@@ -90,14 +90,14 @@ void set_text(gnc::GroundCommand& cmd, void (gnc::GroundCommand::*setter)(const 
 }
 
 struct WatchOptions {
-  bool alarms = false, status = false, attitude = false, health = false;
+  bool alarms = false, status = false, attitude = false, health = false, liveliness = false;
   double duration_s = 0.0;
   double every_s = 60.0;  // sim seconds between status/attitude lines
 };
 
 int run_watch(const Common& c, const WatchOptions& w) {
   bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch"});
-  const bool all = !w.alarms && !w.status && !w.attitude && !w.health;
+  const bool all = !w.alarms && !w.status && !w.attitude && !w.health && !w.liveliness;
   double next_status_t = -1e300, next_att_t = -1e300;
   std::map<std::string, std::string> last_alarm_state;
   ground::Handlers h;
@@ -139,10 +139,18 @@ int run_watch(const Common& c, const WatchOptions& w) {
     };
   h.plan = [&](const gnc::ManeuverPlan& p) { if (all) print(c, ground::to_json(p, false), ground::line(p)); };
   if (all || w.health) h.health = [&](const gnc::ServiceHealth&) {};
-  h.liveliness = [&](const std::string& service, bool alive) {
+  h.liveliness = [&](const std::string& service, bool alive, std::uint32_t pid) {
     nlohmann::json j{{"event", "liveliness"}, {"service", service}, {"alive", alive}};
+    if (pid != 0) j["pid"] = pid;
     print(c, j, std::string("[wall        ] ") + (alive ? "UP     " : "LOST   ") + service + (alive ? " is alive" : " stopped answering (liveliness lost)"));
   };
+  if (w.liveliness) {  // a supervisor's view: system/health only, no per-tick streams
+    h.ack = {};
+    h.alarm = {};
+    h.status = {};
+    h.attitude = {};
+    h.plan = {};
+  }
   ground::GroundClient client(bus, h);
   const auto start = clock_type::now();
   while (!runtime::shutdown_requested()) {
@@ -236,6 +244,7 @@ int main(int argc, char** argv) {
   auto* watch = app.add_subcommand("watch", "Live events: acks, alarms, plans, status, service liveliness");
   add_common(watch);
   watch->add_flag("--alarms", w.alarms, "Only alarms (and liveliness)");
+  watch->add_flag("--liveliness", w.liveliness, "Only service liveliness (system/health alone: light enough for a supervisor)");
   watch->add_flag("--status", w.status, "Thermal status lines (every --every-s of sim time)");
   watch->add_flag("--attitude", w.attitude, "Attitude lines (every --every-s of sim time)");
   watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines")->check(CLI::Range(0.0, 1e6))->capture_default_str();

@@ -4,7 +4,7 @@
 
 #include "bus/convert.hpp"
 #include "thermal/alarm_tracker_snapshot.hpp"
-#include "thermal/ssv_stream_snapshot.hpp"
+#include "thermal/ssv_monitor_snapshot.hpp"
 
 namespace gnc::services {
 namespace {

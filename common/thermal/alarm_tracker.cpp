@@ -1,6 +1,7 @@
 #include "thermal/alarm_tracker.hpp"
 
 #include <cstdio>
+#include <set>
 #include <stdexcept>
 
 namespace gnc::thermal {
@@ -115,13 +116,64 @@ Alarm AlarmTracker::acknowledge(const std::string& id, double t_s) {
   if (it->second.state == AlarmState::kAcknowledged) throw std::invalid_argument("alarm '" + id + "' is already acknowledged");
   it->second.state = AlarmState::kAcknowledged;
   it->second.acknowledged_t_s = t_s;
-  return it->second;
+  const Alarm acknowledged = it->second;
+  acknowledged_.push_back(id);
+  prune_acknowledged();
+  return acknowledged;
+}
+
+void AlarmTracker::prune_acknowledged() {
+  // An open alarm (acknowledged while its condition lasts) is still referred to by the window stream: it stays
+  // until closed and does not count against the retention (so at most two extra).
+  const auto is_open = [this](const std::string& id) { return id == open_rate_ || id == open_dwell_; };
+  std::size_t open = 0;
+  for (const std::string& id : acknowledged_) open += is_open(id);
+  auto it = acknowledged_.begin();
+  while (acknowledged_.size() - open > acknowledged_retention_ && it != acknowledged_.end()) {
+    if (is_open(*it)) {
+      ++it;
+      continue;
+    }
+    alarms_.erase(*it);
+    it = acknowledged_.erase(it);
+  }
+}
+
+void AlarmTracker::restore(std::map<std::string, Alarm> alarms, std::deque<std::string> acknowledged_order,
+                           std::optional<std::string> open_rate_id, std::optional<std::string> open_dwell_id) {
+  const auto refuse = [](const std::string& why) { throw std::invalid_argument("alarm tracker restore: " + why); };
+  std::size_t acknowledged = 0;
+  for (const auto& [id, a] : alarms) {
+    if (a.id != id) refuse("alarm listed as '" + id + "' has id '" + a.id + "'");
+    acknowledged += a.state == AlarmState::kAcknowledged;
+  }
+  if (acknowledged != acknowledged_order.size()) refuse("acknowledged order does not list every acknowledged alarm once");
+  std::set<std::string> listed;
+  for (const std::string& id : acknowledged_order) {
+    const auto it = alarms.find(id);
+    if (it == alarms.end() || it->second.state != AlarmState::kAcknowledged || !listed.insert(id).second)
+      refuse("acknowledged order names '" + id + "', not an acknowledged alarm listed once");
+  }
+  for (const auto& [open, kind] : {std::pair{&open_rate_id, AlarmKind::kRate}, std::pair{&open_dwell_id, AlarmKind::kDwell}}) {
+    if (!*open) continue;
+    const auto it = alarms.find(**open);
+    if (it == alarms.end() || it->second.kind != kind || it->second.predicted)
+      refuse("open alarm '" + **open + "' is not a measured alarm of its kind");
+  }
+  alarms_ = std::move(alarms);
+  acknowledged_ = std::move(acknowledged_order);
+  open_rate_ = std::move(open_rate_id);
+  open_dwell_ = std::move(open_dwell_id);
+  prune_acknowledged();
 }
 
 std::vector<Alarm> AlarmTracker::acknowledge_all(double t_s) {
+  // Ids first: each acknowledgement may prune the map.
+  std::vector<std::string> ids;
+  for (const auto& [id, a] : alarms_)
+    if (a.state != AlarmState::kAcknowledged) ids.push_back(id);
   std::vector<Alarm> out;
-  for (auto& [id, a] : alarms_)
-    if (a.state != AlarmState::kAcknowledged) out.push_back(acknowledge(id, t_s));
+  for (const std::string& id : ids) out.push_back(acknowledge(id, t_s));
   return out;
 }
 

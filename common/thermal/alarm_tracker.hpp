@@ -3,6 +3,11 @@
 // when the condition ends → ACKNOWLEDGED by the operator. Alarms stay listed until acknowledged (latched),
 // like Yamcs and COSMOS; an alarm acknowledged while still raised is done. Predicted alarms (from screening
 // a plan before it flies) are kept apart from measured ones.
+// Bounded: acknowledged alarms beyond the retention count are forgotten, oldest acknowledgement first (raised
+// and cleared ones are always kept: the operator has not seen them yet; so is an acknowledged alarm whose
+// condition is still open, outside the count), so a long run's memory stays flat.
+#include <cstddef>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -35,7 +40,10 @@ struct Alarm {
 
 class AlarmTracker {
  public:
-  explicit AlarmTracker(const SsvThresholds& thresholds) : thresholds_(thresholds) {}
+  static constexpr std::size_t kDefaultAcknowledgedRetention = 256;
+
+  explicit AlarmTracker(const SsvThresholds& thresholds, std::size_t acknowledged_retention = kDefaultAcknowledgedRetention)
+      : thresholds_(thresholds), acknowledged_retention_(acknowledged_retention) {}
 
   // A forward window that ended at t (defined: fully sunlit). Raises on the first violating window, updates
   // the worst value while violating, clears on the first passing or undefined window. Returns changed alarms.
@@ -58,10 +66,27 @@ class AlarmTracker {
   std::size_t active_count() const;  // raised or cleared, not yet acknowledged
   const std::map<std::string, Alarm>& alarms() const { return alarms_; }
 
+  // What else carries over between calls (checkpoints): acknowledged ids oldest first (the pruning order), and
+  // the measured alarms whose condition is still open (raised, possibly acknowledged meanwhile).
+  const std::deque<std::string>& acknowledged_order() const { return acknowledged_; }
+  const std::optional<std::string>& open_rate_id() const { return open_rate_; }
+  const std::optional<std::string>& open_dwell_id() const { return open_dwell_; }
+  const SsvThresholds& thresholds() const { return thresholds_; }
+  std::size_t acknowledged_retention() const { return acknowledged_retention_; }
+
+  // Replaces the whole state, e.g. from a checkpoint, then prunes to this tracker's retention. Throws
+  // std::invalid_argument, with the tracker unchanged, when an alarm's key and id differ, the acknowledged
+  // order is not exactly the acknowledged alarms, or an open id names no alarm (or the wrong kind).
+  void restore(std::map<std::string, Alarm> alarms, std::deque<std::string> acknowledged_order,
+               std::optional<std::string> open_rate_id, std::optional<std::string> open_dwell_id);
+
  private:
   Alarm& raise(AlarmKind kind, bool predicted, const std::string& id, const std::string& maneuver_id, double t_s);
+  void prune_acknowledged();
   SsvThresholds thresholds_;
+  std::size_t acknowledged_retention_;
   std::map<std::string, Alarm> alarms_;
+  std::deque<std::string> acknowledged_;  // oldest acknowledgement first
   std::optional<std::string> open_rate_, open_dwell_;  // measured alarms currently raised
 };
 

@@ -13,6 +13,8 @@
 
 namespace gnc::thermal {
 
+struct SsvMonitorCodec;
+
 // Two sample times closer than this are the same instant (window ends that fall on a sample).
 inline constexpr double kSameInstantS = 1e-6;
 
@@ -36,6 +38,7 @@ class RateSummary {
   void write_to(SsvReport& report) const;
 
  private:
+  friend struct SsvMonitorCodec;  // the state snapshot (ssv_monitor_snapshot.cpp)
   void close_run();
   double threshold_;
   std::size_t defined_ = 0;

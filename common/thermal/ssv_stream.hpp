@@ -35,6 +35,7 @@ class SsvMonitor {
   SsvReport report() const;
 
  private:
+  friend struct SsvMonitorCodec;  // the state snapshot (ssv_monitor_snapshot.cpp) reads and restores every member
   struct Entry {
     double t_s;
     double cum_deg;

@@ -78,14 +78,19 @@ bool CheckpointFile::fsync_due(Clock::time_point now) const {
 void CheckpointFile::save(const nlohmann::json& state, Clock::time_point now) {
   std::string payload;
   try {
-    payload = state.dump();
+    if (options_.encoding == PayloadEncoding::kCbor) {
+      const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(state);
+      payload.assign(bytes.begin(), bytes.end());
+    } else {
+      payload = state.dump();
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("checkpoint: state cannot be serialised: ") + e.what());
   }
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x", crc32(payload));
   std::ostringstream header;
-  header << kMagic << ' ' << kFormat << ' ' << schema_ << ' ' << version_ << ' ' << payload.size() << ' ' << crc << '\n';
+  header << kMagic << ' ' << kFormat << ' ' << (options_.encoding == PayloadEncoding::kCbor ? "cbor" : "json") << ' ' << schema_ << ' ' << version_ << ' ' << payload.size() << ' ' << crc << '\n';
 
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
@@ -125,13 +130,14 @@ std::optional<nlohmann::json> CheckpointFile::load() {
   while (header.size() < kMaxHeaderBytes && in.get(c) && c != '\n') header.push_back(c);
   if (!in || c != '\n') return refuse(LoadStatus::kCorrupt, "no complete header line");
   std::istringstream h(header);
-  std::string magic, schema, crc_hex, extra;
+  std::string magic, encoding, schema, crc_hex, extra;
   int format = 0, version = 0;
   std::size_t bytes = 0;
-  if (!(h >> magic >> format >> schema >> version >> bytes >> crc_hex) || (h >> extra) || magic != kMagic)
-    return refuse(LoadStatus::kCorrupt, "malformed header '" + header + "'");
+  if (!(h >> magic >> format) || magic != kMagic) return refuse(LoadStatus::kCorrupt, "malformed header '" + header + "'");
   if (format != kFormat)
     return refuse(LoadStatus::kIncompatible, "checkpoint format " + std::to_string(format) + ", expected " + std::to_string(kFormat));
+  if (!(h >> encoding >> schema >> version >> bytes >> crc_hex) || (h >> extra) || (encoding != "json" && encoding != "cbor"))
+    return refuse(LoadStatus::kCorrupt, "malformed header '" + header + "'");
   if (schema != schema_ || version != version_)
     return refuse(LoadStatus::kIncompatible, "schema " + schema + " version " + std::to_string(version) + ", expected " +
                                                  schema_ + " version " + std::to_string(version_));
@@ -143,12 +149,12 @@ std::optional<nlohmann::json> CheckpointFile::load() {
   std::snprintf(crc, sizeof crc, "%08x", crc32(payload));
   if (crc_hex != crc) return refuse(LoadStatus::kCorrupt, "CRC " + std::string(crc) + ", header says " + crc_hex);
   try {
-    nlohmann::json state = nlohmann::json::parse(payload);
+    nlohmann::json state = encoding == "cbor" ? nlohmann::json::from_cbor(payload) : nlohmann::json::parse(payload);
     last_status_ = LoadStatus::kLoaded;
     last_reason_.clear();
     return state;
   } catch (const nlohmann::json::exception& e) {
-    return refuse(LoadStatus::kCorrupt, std::string("payload is not JSON: ") + e.what());
+    return refuse(LoadStatus::kCorrupt, "payload is not " + encoding + ": " + e.what());
   }
 }
 

@@ -7,8 +7,9 @@
 // (the kernel may reorder the data and the rename), which load() detects by the header's length and CRC.
 // Process crashes (the fault model of the service graph) need no fsync at all: the page cache survives them.
 //
-// File format: one header line, then the payload (the state's compact JSON dump):
-//   gnc-checkpoint 1 <schema> <version> <payload bytes> <crc32 hex>\n<payload>
+// File format: one header line, then the payload (the state's compact JSON text, or its CBOR encoding: about
+// two thirds of the size for number-heavy states, and faster to write):
+//   gnc-checkpoint 1 <json|cbor> <schema> <version> <payload bytes> <crc32 hex>\n<payload>
 // load() refuses a file of another schema or version, a short or over-long payload and a CRC mismatch, with a
 // reason; it never throws for file contents.
 #include <chrono>
@@ -27,9 +28,12 @@ enum class FsyncPolicy {
   kInterval,  // fsync at most every fsync_interval_s; saves in between survive process crashes only
 };
 
+enum class PayloadEncoding { kJsonText, kCbor };
+
 struct CheckpointOptions {
   FsyncPolicy fsync = FsyncPolicy::kAlways;
   double fsync_interval_s = 1.0;  // for kInterval
+  PayloadEncoding encoding = PayloadEncoding::kJsonText;  // what save() writes; load() reads either
 };
 
 enum class LoadStatus { kLoaded, kMissing, kCorrupt, kIncompatible };

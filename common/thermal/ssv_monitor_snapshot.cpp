@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "snapshot/snapshot_json.hpp"
@@ -18,33 +19,40 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("snapshot: " + why); }
 
-// Non-zero entries of a mostly-zero accumulator: {"size": n, "gap": [zeros skipped before each], "value": [...]}.
+// Non-zero entries of a mostly-zero accumulator: {"size": n, "unit": u, "gap": [zeros skipped before each],
+// "value": [v / u]}. The unit is the values' greatest common divisor: dwell grows by whole sample steps, so
+// at 10 Hz it is 1e8 ns and the values shrink to sample counts (lossless for any sampling).
 template <class T>
 json sparse(const std::vector<T>& v) {
   json gaps = json::array(), values = json::array();
+  T unit = 0;
+  for (const T x : v) unit = std::gcd(unit, x);
+  if (unit == 0) unit = 1;
   std::size_t next = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (v[i] == 0) continue;
     gaps.push_back(i - next);
-    values.push_back(v[i]);
+    values.push_back(v[i] / unit);
     next = i + 1;
   }
-  return {{"size", v.size()}, {"gap", std::move(gaps)}, {"value", std::move(values)}};
+  return {{"size", v.size()}, {"unit", unit}, {"gap", std::move(gaps)}, {"value", std::move(values)}};
 }
 
 template <class T>
 std::vector<T> dense(const json& j, const char* key, std::size_t size, T max_value) {
   const json& s = snap::field(j, key);
   if (snap::value<std::size_t>(s, "size") != size) refuse(std::string(key) + " is for another direction grid");
+  const auto unit = snap::value<T>(s, "unit");
   const auto gaps = snap::value<std::vector<std::size_t>>(s, "gap");
   const auto values = snap::value<std::vector<T>>(s, "value");
   if (gaps.size() != values.size()) refuse(std::string(key) + ": gap and value lengths differ");
+  if (unit <= 0) refuse(std::string(key) + ": unit out of range");
   std::vector<T> out(size, 0);
   std::size_t next = 0;
   for (std::size_t k = 0; k < gaps.size(); ++k) {
-    if (gaps[k] >= size - next || next + gaps[k] >= size) refuse(std::string(key) + ": index out of range");
-    if (values[k] <= 0 || values[k] > max_value) refuse(std::string(key) + ": value out of range");
-    out[next + gaps[k]] = values[k];
+    if (gaps[k] >= size - next) refuse(std::string(key) + ": index out of range");
+    if (values[k] <= 0 || values[k] > max_value / unit) refuse(std::string(key) + ": value out of range");
+    out[next + gaps[k]] = static_cast<T>(values[k] * unit);
     next += gaps[k] + 1;
   }
   return out;

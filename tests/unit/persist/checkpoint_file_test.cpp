@@ -61,6 +61,23 @@ TEST(CheckpointFile, RoundTripIsExactInAFreshInstance) {
   EXPECT_FALSE(std::filesystem::exists(dir.path / "sim.ckpt.tmp"));
 }
 
+TEST(CheckpointFile, CborPayloadRoundTripsExactlyAndIsReadWhateverTheReadersOption) {
+  test::ScratchDir dir;
+  const json state = sample_state();
+  CheckpointFile(dir.path, "sim.ckpt", "gnc-test", 1, {FsyncPolicy::kNever, 1.0, PayloadEncoding::kCbor}).save(state);
+  const std::string bytes = read_all(dir.path / "sim.ckpt");
+  EXPECT_EQ(bytes.rfind("gnc-checkpoint 1 cbor gnc-test 1 ", 0), 0u) << bytes.substr(0, 40);
+  CheckpointFile reader(dir.path, "sim.ckpt", "gnc-test", 1);  // JSON-text writer options
+  const auto loaded = reader.load();
+  ASSERT_TRUE(loaded) << reader.last_reason();
+  EXPECT_EQ(*loaded, state);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(loaded->at("q")[3].get<double>()), std::bit_cast<std::uint64_t>(5e-324));
+  // Torn CBOR is refused like torn text.
+  write_all(dir.path / "sim.ckpt", bytes.substr(0, bytes.size() - 3));
+  EXPECT_FALSE(reader.load());
+  EXPECT_EQ(reader.last_status(), LoadStatus::kCorrupt);
+}
+
 TEST(CheckpointFile, MissingFileIsNothingWithAReason) {
   test::ScratchDir dir;
   CheckpointFile f(dir.path / "not-yet", "sim.ckpt", "gnc-test", 1);
@@ -86,7 +103,7 @@ TEST(CheckpointFile, LaterSaveReplacesTheEarlier) {
 TEST(CheckpointFile, StrayTmpFromATornSaveIsIgnored) {
   test::ScratchDir dir;
   CheckpointFile f(dir.path, "sim.ckpt", "gnc-test", 1);
-  write_all(dir.path / "sim.ckpt.tmp", "gnc-checkpoint 1 gnc-test 1 999 0000");  // crash before the rename
+  write_all(dir.path / "sim.ckpt.tmp", "gnc-checkpoint 1 json gnc-test 1 999 0000");  // crash before the rename
   EXPECT_FALSE(f.load());
   EXPECT_EQ(f.last_status(), LoadStatus::kMissing);
   f.save(json{{"tick", 7}});
@@ -129,6 +146,12 @@ TEST(CheckpointFile, FlippedPayloadBitIsRefusedByTheCrc) {
   write_all(f.path(), "not a checkpoint at all\n{}");
   EXPECT_FALSE(f.load());
   EXPECT_NE(f.last_reason().find("malformed header"), std::string::npos) << f.last_reason();
+  write_all(f.path(), "gnc-checkpoint 1 xml gnc-test 1 2 00000000\n{}");
+  EXPECT_FALSE(f.load());
+  EXPECT_NE(f.last_reason().find("malformed header"), std::string::npos) << f.last_reason();
+  write_all(f.path(), "gnc-checkpoint 2 json gnc-test 1 2 00000000\n{}");
+  EXPECT_FALSE(f.load());
+  EXPECT_EQ(f.last_status(), LoadStatus::kIncompatible);
 }
 
 TEST(CheckpointFile, OtherSchemaOrVersionIsRefusedWithAReason) {

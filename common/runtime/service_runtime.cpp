@@ -24,11 +24,9 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
     return;
   }
   std::filesystem::create_directories(options.state_dir);
-  // Process crashes (the fault model) need no fsync; at most one a second bounds a host crash's loss.
-  persist::CheckpointOptions policy;
-  policy.fsync = persist::FsyncPolicy::kInterval;
-  policy.fsync_interval_s = 1.0;
-  checkpoint_file_ = std::make_unique<persist::CheckpointFile>(options.state_dir, service_ + ".checkpoint", service_, kCheckpointVersion, policy);
+  // Saved at control rate by some services: the two-slot file writes in place (see persist/slot_file.hpp).
+  checkpoint_file_ = std::make_unique<persist::SlotFile>(options.state_dir, service_ + ".checkpoint",
+                                                         service_ + "/" + std::to_string(kCheckpointVersion));
   if (auto doc = checkpoint_file_->load()) {
     try {
       seen_ = persist::CommandDedupe::from_json(doc->at("seen_commands"));
@@ -38,7 +36,7 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
     } catch (const std::exception& e) {
       log_.warn(std::string("checkpoint not restored: ") + e.what() + "; starting from scratch");
     }
-  } else if (checkpoint_file_->last_status() != persist::LoadStatus::kMissing) {
+  } else if (!checkpoint_file_->last_reason().empty()) {
     log_.warn("checkpoint not restored: " + checkpoint_file_->last_reason() + "; starting from scratch");
   }
 }

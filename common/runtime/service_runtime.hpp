@@ -17,7 +17,7 @@
 
 #include "bus/bus.hpp"
 #include "gnc_groundPubSubTypes.h"
-#include "persist/checkpoint_file.hpp"
+#include "persist/slot_file.hpp"
 #include "persist/command_dedupe.hpp"
 #include "runtime/ack.hpp"
 #include "runtime/event_queue.hpp"
@@ -153,7 +153,7 @@ class ServiceRuntime {
   persist::CommandDedupe seen_;
   std::uint64_t duplicates_ = 0;
 
-  std::unique_ptr<persist::CheckpointFile> checkpoint_file_;
+  std::unique_ptr<persist::SlotFile> checkpoint_file_;
   std::optional<nlohmann::json> restored_;
   nlohmann::json last_state_;
   std::vector<std::function<std::uint64_t()>> deadline_sources_;

@@ -49,7 +49,8 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -68,7 +69,8 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -88,7 +90,8 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -147,7 +150,8 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
     </data_writer>
     <data_reader profile_name="r.system_health">

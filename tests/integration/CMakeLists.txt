@@ -8,3 +8,4 @@ gtest_discover_tests(analyze_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS in
 add_subdirectory(launcher)
 add_subdirectory(rendezvous)
 add_subdirectory(graph)
+add_subdirectory(topology)

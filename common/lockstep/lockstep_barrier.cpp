@@ -10,7 +10,7 @@ void LockstepBarrier::add_peer(const std::string& name, PeerRole role, std::uint
   if (name.empty()) throw std::invalid_argument("lockstep: peer name is empty");
   if (std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) { return p.name == name; }))
     throw std::invalid_argument("lockstep: peer '" + name + "' added twice");
-  peers_.push_back({name, role, lag_ticks, 0, false, std::nullopt});
+  peers_.push_back({name, role, lag_ticks, 0, false, false, std::nullopt});
 }
 
 LockstepBarrier::Peer& LockstepBarrier::peer(std::string_view name) {
@@ -29,7 +29,10 @@ void LockstepBarrier::on_liveliness(std::string_view name, int alive_count, int 
   Peer& p = peer(name);
   if (alive_count <= 0 && p.alive > 0 && p.role == PeerRole::kOptional) ++counters_.peers_dropped;
   p.alive = std::max(0, alive_count);
-  if (alive_count_change > 0) p.synced = false;  // a (re)started peer must answer once first
+  if (alive_count_change > 0) {
+    p.synced = false;  // a (re)started peer must answer once first
+    p.reappeared = true;
+  }
 }
 
 void LockstepBarrier::published(std::uint64_t tick, Clock::time_point now) {
@@ -40,7 +43,21 @@ void LockstepBarrier::published(std::uint64_t tick, Clock::time_point now) {
   last_published_ = tick;
   awaiting_answers_ = true;
   published_at_ = now;
+  for (Peer& p : peers_) p.reappeared = false;
   ++counters_.ticks_published;
+}
+
+bool LockstepBarrier::resend_due() const {
+  return awaiting_answers_ && std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
+           return p.role == PeerRole::kRequired && p.reappeared && wait_state(p) == Wait::kAwaited;
+         });
+}
+
+void LockstepBarrier::resent(Clock::time_point now) {
+  if (!last_published_) throw std::invalid_argument("lockstep: nothing published to resend");
+  published_at_ = now;
+  for (Peer& p : peers_) p.reappeared = false;
+  ++counters_.resends;
 }
 
 void LockstepBarrier::resume_after(std::uint64_t tick) {
@@ -66,6 +83,10 @@ bool LockstepBarrier::ready() const {
 
 bool LockstepBarrier::timed_out(Clock::time_point now, Clock::duration timeout) const {
   return !ready() && now - published_at_ > timeout;
+}
+
+bool LockstepBarrier::timed_out(Clock::time_point now, double timeout_s) const {
+  return timed_out(now, std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s)));
 }
 
 std::vector<std::string> LockstepBarrier::awaited_peers() const {

@@ -12,6 +12,8 @@
 // run stays deterministic while its hop leaves the critical path.
 // A restarted clock master resumes after the last tick it published (never backwards); the answers to that
 // tick went to its predecessor, so the first tick after resume_after() is not held back.
+// A required peer that restarts while the clock waits for it resumes from the last tick it answered and needs
+// the awaited tick again (the first delivery went to its predecessor): resend_due() says when to republish it.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -27,6 +29,7 @@ struct LockstepCounters {
   std::uint64_t ticks_published = 0;
   std::uint64_t timeouts = 0;       // ticks published while a peer was still awaited (the clock moved on)
   std::uint64_t peers_dropped = 0;  // optional peers whose liveliness was LOST
+  std::uint64_t resends = 0;        // ticks republished for a restarted required peer
 };
 
 class LockstepBarrier {
@@ -53,6 +56,12 @@ class LockstepBarrier {
   bool ready() const;
   // Not ready, and the last tick went out more than `timeout` before `now`.
   bool timed_out(Clock::time_point now, Clock::duration timeout) const;
+  bool timed_out(Clock::time_point now, double timeout_s) const;
+  // A required peer (re)appeared after the last tick was published and has not answered it: republish that
+  // tick (same number, same content), then call resent().
+  bool resend_due() const;
+  // The last tick went out again at `now`: the timeout restarts from here.
+  void resent(Clock::time_point now);
   std::uint64_t next_tick() const { return last_published_ ? *last_published_ + 1 : 0; }
   std::optional<std::uint64_t> last_published() const { return last_published_; }
   // Names of the peers the barrier is waiting for, in the order they were added.
@@ -69,6 +78,7 @@ class LockstepBarrier {
     std::uint64_t lag_ticks;
     int alive = 0;
     bool synced = false;  // has answered a tick since it (re)appeared
+    bool reappeared = false;  // liveliness came back since the last tick was (re)published
     std::optional<std::uint64_t> last_tick;
   };
   enum class Wait { kAnswered, kAwaited, kNotWaited };

@@ -150,6 +150,40 @@ TEST(LockstepBarrier, TimedOutOnlyWhileWaitingAndAfterTheTimeout) {
   EXPECT_FALSE(b.timed_out(kT0 + milliseconds(12000), milliseconds(3000)));  // measured from the last tick
 }
 
+TEST(LockstepBarrier, TimeoutInSecondsIsTheSameRule) {
+  LockstepBarrier b = graph();
+  b.published(1, kT0);
+  EXPECT_FALSE(b.timed_out(kT0 + milliseconds(2999), 3.0));
+  EXPECT_TRUE(b.timed_out(kT0 + milliseconds(3001), 3.0));
+}
+
+TEST(LockstepBarrier, RestartedRequiredPeerGetsTheAwaitedTickAgain) {
+  LockstepBarrier b = graph();
+  b.published(1, kT0);
+  EXPECT_FALSE(b.resend_due());
+  b.on_liveliness("actuator", 0, -1);  // killed before answering tick 1
+  EXPECT_FALSE(b.resend_due());
+  b.on_liveliness("actuator", 1, 1);  // restarted: resumes from tick 0, never saw tick 1
+  EXPECT_TRUE(b.resend_due());
+  b.resent(kT0 + milliseconds(800));
+  EXPECT_FALSE(b.resend_due());
+  EXPECT_EQ(b.counters().resends, 1u);
+  EXPECT_FALSE(b.timed_out(kT0 + milliseconds(3500), 3.0));  // the wait restarted with the resend
+  b.on_answer("actuator", 1);
+  b.on_answer("thermal", 1);
+  b.on_answer("planner", 1);
+  EXPECT_TRUE(b.ready());
+  EXPECT_FALSE(b.resend_due());
+  // An optional peer's restart needs no resend (it is not waited for until it answers), nor does a required
+  // peer that had already answered the tick.
+  b.published(2, kT0);
+  b.on_answer("actuator", 2);
+  b.on_liveliness("actuator", 1, 1);
+  b.on_liveliness("planner", 1, 1);
+  EXPECT_FALSE(b.resend_due());
+  EXPECT_THROW(LockstepBarrier().resent(kT0), std::invalid_argument);
+}
+
 TEST(LockstepBarrier, RestartedMasterResumesAfterItsLastTickNeverBackwards) {
   LockstepBarrier b;
   b.add_peer("actuator", PeerRole::kRequired);

@@ -66,7 +66,7 @@ class LockstepBarrier {
   std::optional<std::uint64_t> last_published() const { return last_published_; }
   // Names of the peers the barrier is waiting for, in the order they were added.
   std::vector<std::string> awaited_peers() const;
-  // For the log, e.g. "tick 41: waiting for actuator (silent, last answered 40; LOST); thermal ok; planner not
+  // For the log, e.g. "tick 41: actuator silent (last answered 40, liveliness LOST); thermal ok; planner not
   // waited for (re-syncing)".
   std::string describe_wait() const;
   const LockstepCounters& counters() const { return counters_; }

@@ -52,8 +52,8 @@ class TickPairing {
   // pair reports the ticks missed since then.
   void resume_after(std::uint64_t tick) {
     last_paired_ = tick;
-    while (!a_.empty() && a_.begin()->first <= tick) a_.erase(a_.begin()), ++counters_.dropped_stale;
-    while (!b_.empty() && b_.begin()->first <= tick) b_.erase(b_.begin()), ++counters_.dropped_stale;
+    drop_stale(a_);
+    drop_stale(b_);
   }
 
   std::optional<std::uint64_t> last_paired_tick() const { return last_paired_; }
@@ -97,6 +97,14 @@ class TickPairing {
       }
     }
     return out;
+  }
+
+  template <class T>
+  void drop_stale(std::map<std::uint64_t, T>& side) {
+    while (!side.empty() && side.begin()->first <= *last_paired_) {
+      side.erase(side.begin());
+      ++counters_.dropped_stale;
+    }
   }
 
   // Drops the oldest item of `side` (tick `behind`) when the other side (oldest tick `ahead`) is past it for good.

@@ -1,4 +1,5 @@
-# Shared libraries. Domain libraries (everything but bus/) touch no DDS, no files, no clock.
+# Shared libraries. Domain libraries (everything but bus/ and persist/) touch no DDS, no files, no clock;
+# persist/ holds the checkpoint files (file I/O, no DDS), bus/ the DDS layer.
 add_subdirectory(math)
 add_subdirectory(snapshot)
 add_subdirectory(frames)

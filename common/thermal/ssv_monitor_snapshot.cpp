@@ -19,42 +19,62 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("snapshot: " + why); }
 
-// Non-zero entries of a mostly-zero accumulator: {"size": n, "unit": u, "gap": [zeros skipped before each],
-// "value": [v / u]}. The unit is the values' greatest common divisor: dwell grows by whole sample steps, so
-// at 10 Hz it is 1e8 ns and the values shrink to sample counts (lossless for any sampling).
+// Non-zero entries of a mostly-zero accumulator: {"size": n, "unit": u, "runs": [zeros skipped, non-zero
+// count, ...], "step": [v / u − previous v / u, ...]}. Non-zero entries come in runs (the sub-directions of
+// a cell the cone boundary crossed), so the runs are few. The unit is the values' greatest common divisor:
+// dwell grows by whole sample steps, so at 10 Hz it is 1e8 ns and the values shrink to sample counts
+// (lossless for any sampling); neighbouring directions dwell alike, so the steps between them are small.
 template <class T>
 json sparse(const std::vector<T>& v) {
-  json gaps = json::array(), values = json::array();
+  json runs = json::array(), steps = json::array();
   T unit = 0;
   for (const T x : v) unit = std::gcd(unit, x);
   if (unit == 0) unit = 1;
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (v[i] == 0) continue;
-    gaps.push_back(i - next);
-    values.push_back(v[i] / unit);
-    next = i + 1;
+  std::int64_t previous = 0;
+  std::size_t i = 0;
+  while (i < v.size()) {
+    const std::size_t zeros_from = i;
+    while (i < v.size() && v[i] == 0) ++i;
+    if (i == v.size()) break;
+    const std::size_t run_from = i;
+    for (; i < v.size() && v[i] != 0; ++i) {
+      const auto scaled = static_cast<std::int64_t>(v[i] / unit);
+      steps.push_back(scaled - previous);
+      previous = scaled;
+    }
+    runs.push_back(run_from - zeros_from);
+    runs.push_back(i - run_from);
   }
-  return {{"size", v.size()}, {"unit", unit}, {"gap", std::move(gaps)}, {"value", std::move(values)}};
+  return {{"size", v.size()}, {"unit", unit}, {"runs", std::move(runs)}, {"step", std::move(steps)}};
 }
 
 template <class T>
 std::vector<T> dense(const json& j, const char* key, std::size_t size, T max_value) {
   const json& s = snap::field(j, key);
   if (snap::value<std::size_t>(s, "size") != size) refuse(std::string(key) + " is for another direction grid");
-  const auto unit = snap::value<T>(s, "unit");
-  const auto gaps = snap::value<std::vector<std::size_t>>(s, "gap");
-  const auto values = snap::value<std::vector<T>>(s, "value");
-  if (gaps.size() != values.size()) refuse(std::string(key) + ": gap and value lengths differ");
-  if (unit <= 0) refuse(std::string(key) + ": unit out of range");
+  const auto unit = snap::value<std::int64_t>(s, "unit");
+  const auto runs = snap::value<std::vector<std::size_t>>(s, "runs");
+  const auto steps = snap::value<std::vector<std::int64_t>>(s, "step");
+  if (runs.size() % 2 != 0) refuse(std::string(key) + ": runs are not pairs");
+  if (unit <= 0 || unit > static_cast<std::int64_t>(max_value)) refuse(std::string(key) + ": unit out of range");
+  const std::int64_t max_scaled = static_cast<std::int64_t>(max_value) / unit;
   std::vector<T> out(size, 0);
-  std::size_t next = 0;
-  for (std::size_t k = 0; k < gaps.size(); ++k) {
-    if (gaps[k] >= size - next) refuse(std::string(key) + ": index out of range");
-    if (values[k] <= 0 || values[k] > max_value / unit) refuse(std::string(key) + ": value out of range");
-    out[next + gaps[k]] = static_cast<T>(values[k] * unit);
-    next += gaps[k] + 1;
+  std::size_t next = 0, k = 0;
+  std::int64_t scaled = 0;
+  for (std::size_t r = 0; r < runs.size(); r += 2) {
+    const std::size_t zeros = runs[r], count = runs[r + 1];
+    if (count == 0 || zeros > size - next || count > size - next - zeros) refuse(std::string(key) + ": index out of range");
+    if (count > steps.size() - k) refuse(std::string(key) + ": fewer steps than the runs need");
+    next += zeros;
+    for (std::size_t n = 0; n < count; ++n, ++k, ++next) {
+      // Both in [−max_scaled, max_scaled] before the sum, so it cannot overflow.
+      if (steps[k] < -max_scaled || steps[k] > max_scaled) refuse(std::string(key) + ": value out of range");
+      scaled += steps[k];
+      if (scaled <= 0 || scaled > max_scaled) refuse(std::string(key) + ": value out of range");
+      out[next] = static_cast<T>(scaled * unit);
+    }
   }
+  if (k != steps.size()) refuse(std::string(key) + ": more steps than the runs hold");
   return out;
 }
 

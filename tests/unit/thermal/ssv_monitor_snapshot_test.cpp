@@ -148,8 +148,8 @@ TEST(SsvMonitorSnapshot, SizeOfAFullTwentyMinuteWindowAt10Hz) {
   std::printf("[ measured ] SSV monitor snapshot, 20-min window at 10 Hz: JSON %zu bytes (window %zu, dwell %zu: %zu "
               "non-zero sub-direction and %zu cell accumulators), CBOR %zu bytes; snapshot+dump %.1f ms, "
               "to_cbor %.1f ms, parse+restore %.1f ms\n",
-              text.size(), window_bytes, dwell_bytes, j.at("dwell").at("sub_ns").at("value").size(),
-              j.at("dwell").at("cell_full_ns").at("value").size(), cbor.size(), ms(t1 - t0), ms(t2 - t1), ms(t3 - t2));
+              text.size(), window_bytes, dwell_bytes, j.at("dwell").at("sub_ns").at("step").size(),
+              j.at("dwell").at("cell_full_ns").at("step").size(), cbor.size(), ms(t1 - t0), ms(t2 - t1), ms(t3 - t2));
   // A snapshot of the dense state would be ≈ 1.4 million numbers (> 10 MB as text); sparse must be far below.
   EXPECT_LT(text.size(), 4u * 1024u * 1024u);
   EXPECT_EQ(json::from_cbor(cbor), j);  // CBOR keeps doubles exactly too
@@ -199,10 +199,16 @@ TEST(SsvMonitorSnapshot, RefusesOtherSchemaThresholdsGridMissingKeysAndInconsist
   b["last_cum_deg"] = 1.0;
   refused(b, "newest window entry");
   b = j;
-  b["dwell"]["sub_ns"]["gap"][0] = 2000000000;
+  b["dwell"]["sub_ns"]["runs"][0] = 2000000000;
   refused(b, "out of range");
   b = j;
-  b["dwell"]["cell_sub_argmax"]["value"][0] = 25;
+  b["dwell"]["sub_ns"]["step"].push_back(1);
+  refused(b, "more steps");
+  b = j;
+  b["dwell"]["cell_full_ns"]["step"][0] = -1;
+  refused(b, "out of range");
+  b = j;
+  b["dwell"]["cell_sub_argmax"]["step"][0] = 25;
   refused(b, "out of range");
   b = j;
   b["dwell"]["best_index"] = 1u << 31;

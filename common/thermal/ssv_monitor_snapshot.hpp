@@ -4,8 +4,8 @@
 // Compact by construction, since the thermal monitor checkpoints it about once per wall second: columns of
 // numbers instead of objects, the sunlit flags as run lengths (the eclipse counts follow from them), and the
 // grid's ≈ 1.3 million accumulators sparse (runs of non-zero ones, in their common unit, as steps). Exact: a
-// monitor restored from it continues bit-identically. The thresholds are checked on restore and the grid's size must
-// match (the restored monitor is built from the same configuration).
+// monitor restored from it continues bit-identically. The thresholds are checked on restore and the grid's
+// size must match (the restored monitor is built from the same configuration).
 // Size at 10 Hz: ≈ 0.3 MB for the 20-min window plus 0.2 MB (20 min) to 1.0 MB (a 93-min maneuver) of dwell
 // accumulators as JSON text; about half as CBOR (persist::PayloadEncoding::kCbor).
 #include <nlohmann/json.hpp>

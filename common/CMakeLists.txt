@@ -1,4 +1,5 @@
-# Shared libraries. Domain libraries (everything but bus/, persist/, runtime/) touch no DDS, no files, no clock.
+# Shared libraries. Domain libraries (everything but bus/, persist/ and runtime/) touch no DDS, no files, no clock;
+# persist/ holds the checkpoint files (file I/O, no DDS), bus/ the DDS layer, runtime/ the service runtime on it.
 add_subdirectory(math)
 add_subdirectory(snapshot)
 add_subdirectory(frames)

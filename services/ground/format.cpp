@@ -83,7 +83,9 @@ nlohmann::json to_json(const gnc::ThermalStatus& s) {
           {"max_cone_dwell_min", s.max_cone_dwell_min()},
           {"rate_ssv", s.rate_ssv()},
           {"dwell_ssv", s.dwell_ssv()},
-          {"active_alarms", s.active_alarms()}};
+          {"active_alarms", s.active_alarms()},
+          {"missed_ticks", s.missed_ticks()},
+          {"rebuilt", s.rebuilt()}};
 }
 
 nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
@@ -116,7 +118,8 @@ nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
 nlohmann::json to_json(const gnc::ServiceHealth& h) {
   return {{"event", "health"}, {"t_s", h.last_tick_t_s()}, {"service", h.service().to_string()}, {"state", h.state().to_string()},
           {"ticks", h.ticks()}, {"commands_accepted", h.commands_accepted()}, {"commands_rejected", h.commands_rejected()},
-          {"errors", h.errors()}, {"detail", h.detail().to_string()}};
+          {"errors", h.errors()}, {"deadline_misses", h.deadline_misses()}, {"events_dropped", h.events_dropped()},
+          {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"pid", h.pid()}, {"detail", h.detail().to_string()}};
 }
 
 nlohmann::json to_json(const gnc::AttitudeState& s) {
@@ -177,6 +180,7 @@ std::string line(const gnc::ThermalStatus& s) {
   out += "  max dwell " + fmt("%5.1f", s.max_cone_dwell_min()) + " min  SSV " + (s.rate_ssv() ? "RATE " : "") +
          (s.dwell_ssv() ? "DWELL " : "") + (!s.rate_ssv() && !s.dwell_ssv() ? "none" : "") + "  alarms " +
          std::to_string(s.active_alarms());
+  if (s.rebuilt()) out += "  REBUILT (" + std::to_string(s.missed_ticks()) + " ticks missed)";
   return out;
 }
 
@@ -191,6 +195,8 @@ std::string line(const gnc::ServiceHealth& h) {
   return stamp(h.last_tick_t_s()) + " HEALTH " + h.service().to_string() + "  " + h.state().to_string() + "  ticks " +
          std::to_string(h.ticks()) + ", accepted " + std::to_string(h.commands_accepted()) + ", rejected " +
          std::to_string(h.commands_rejected()) + ", errors " + std::to_string(h.errors()) +
+         (h.deadline_misses() ? ", deadline misses " + std::to_string(h.deadline_misses()) : "") +
+         (h.events_dropped() ? ", dropped " + std::to_string(h.events_dropped()) : "") + (h.restored() ? ", restored" : "") +
          (h.detail().to_string().empty() ? "" : "  " + h.detail().to_string());
 }
 

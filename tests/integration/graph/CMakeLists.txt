@@ -11,3 +11,20 @@ endforeach()
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
 # TCOPM at beta -75: waits one orbit + 25 min of sim time for its start and flies 93 min (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
+# The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on
+# its own domain (FAULT_DOMAINS); about 2 min wall each.
+foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuator_and_planner
+             stop_actuator stop_planner stop_ephemeris stop_thermal thermal_kill_alarm)
+  add_test(NAME faults.${case}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
+                   --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+  set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 310 PROCESSORS 2)
+endforeach()
+# Memory flat over a long run with a command every simulated 10 min: 2 h of sim time in CI; the 24-h soak carries
+# the label "soak" (excluded from the default test preset; run it with ctest -L soak).
+add_test(NAME faults.soak_2h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_2h
+                                     --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(faults.soak_2h PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
+add_test(NAME faults.soak_24h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_24h
+                                      --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(faults.soak_24h PROPERTIES LABELS soak TIMEOUT 43200 PROCESSORS 2)

@@ -689,8 +689,8 @@ def case_thermal_restart(c):
     liveliness LOST then UP again, thermal status resumes, and the restarted monitor raises the frozen-sun alarm.
 
     The frozen-sun pitch ypr:0,160,0 (40 min) starts at eclipse exit, so that the whole maneuver is sunlit (at
-    beta = 0 sunlight lasts 2(pi - beta*)/n = 56.8 min): the restarted monitor knows nothing of the samples before
-    its start, and still has more than 20 sunlit, frozen-sun minutes to fill a rate window."""
+    beta = 0 sunlight lasts 2(pi - beta*)/n = 56.8 min). The restarted monitor restores its window and alarms from its
+    checkpoint (at most a wall second old) and says `rebuilt` with the number of ticks it never saw."""
     o = c.orbit
     w = c.watch()
     pids0 = c.start_graph()
@@ -735,8 +735,13 @@ def case_thermal_restart(c):
     alarm = wait_actual_rate_alarm(w, cmd, last_status, 200)
     log(f"after the restart: actual rate alarm {alarm['alarm_id']} RAISED at t={alarm['raised_t_s']} s: "
         f"{alarm['message']}")
-    check(alarm["window_start_t_s"] >= last_status - 1, "the alarm's window starts before the restart")
+    # The restarted monitor restored its window from its checkpoint, so the alarm's window may begin before the
+    # restart; it must still be a sunlit, frozen-sun window of this maneuver.
     check_sunlit_alarm(alarm, exit_t, entry)
+    after = [e for e in w.events("thermal") if e["t_s"] > last_status]
+    missed = max((e["missed_ticks"] for e in after), default=0)
+    check(all(e["rebuilt"] == (e["missed_ticks"] > 0) for e in after), "status says rebuilt without missed ticks or v.v.")
+    log(f"after the restart: {missed} ticks missed, status rebuilt={any(e['rebuilt'] for e in after)}")
     # The ground shows the gap: a 'gap' report must be followed by 'resumed'.
     ev = w.events()
     gaps = [i for i, e in enumerate(ev) if e.get("event") == "gap" and "last_t_s" in e]

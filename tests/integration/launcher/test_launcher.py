@@ -772,16 +772,20 @@ def case_default_graph():
             check(f" --state-dir {state}" in run.log(name) and "restored count=0" in run.log(name),
                   f"{name} did not get --state-dir {state}: " + run.log(name)[:400])
         check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): {re.escape(bin_dir)}/gnc-ground --domain 97 "
-                        r"watch --alarms --json$", out, re.M), "the monitor is not gnc-ground watch --alarms --json")
+                        r"watch --liveliness --json$", out, re.M), "the monitor is not gnc-ground watch --liveliness --json")
         check("hang detection: a service lost for 2 s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
               "attitude-planner, ephemeris)" in out, "hang detection not on for the four flight services")
 
         os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, "gnc-rendezvous-planner"))
-        full = box.launch("--run-after", 'cat "$GNC_PID_FILE"', graph=default, bin_dir=bin_dir, name="full")
+        # The scenario waits (bounded) for the optional service's first lines: it starts last, and a loaded machine
+        # may not have run its interpreter yet when the pid file is read.
+        wait_rdv = ('for i in $(seq 100); do grep -q "restored count" "$GNC_LOG_DIR/rendezvous-planner.log" 2>/dev/null'
+                    ' && break; sleep 0.1; done; cat "$GNC_PID_FILE"')
+        full = box.launch("--run-after", wait_rdv, graph=default, bin_dir=bin_dir, name="full")
         check(full.wait() == 0, f"exit code {full.proc.returncode}, expected 0")
         check("rendezvous-planner" in [line.split()[0] for line in service_lines(full.output(), "scenario")],
               "rendezvous-planner not started although its executable exists")
-        check("restored count=0" in full.log("rendezvous-planner"), "rendezvous-planner did not get --state-dir")
+        check("restored count=0" in full.log("rendezvous-planner"), "rendezvous-planner did not get --state-dir: " + full.log("rendezvous-planner")[-600:])
         box.assert_nothing_left()
 
 

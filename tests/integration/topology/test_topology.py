@@ -6,7 +6,7 @@ one exits 2 naming the topic when one of its reads or writes is removed from a c
 docs/architecture.md.
 
 Usage: test_topology.py CASE --bin-dir DIR --repo DIR     (cases: docs, code)
-Standard library only. Services run on private domain 98 for at most a few seconds each.
+Standard library only. Services run on private domain 99 for at most a few seconds each.
 """
 import argparse
 import json
@@ -18,7 +18,7 @@ import sys
 import tempfile
 import time
 
-DOMAIN = 98
+DOMAIN = 99
 SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-rendezvous-planner")
 
 
@@ -40,7 +40,7 @@ def docs_table(repo):
             m = re.match(r"^\|\s*`(gnc-[a-z-]+)`\s*\|([^|]*)\|([^|]*)\|", line)
             if m:
                 topics = lambda cell: set(re.findall(r"`([a-z]+/[a-z]+)`", cell))
-                rows[m.group(1)] = (topics(m.group(2)), topics(m.group(3)))
+                rows.setdefault(m.group(1), (topics(m.group(2)), topics(m.group(3))))  # the first table: services and topics
     return rows
 
 

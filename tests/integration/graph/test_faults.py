@@ -1,0 +1,268 @@
+#!/usr/bin/env python3
+"""The bad day, on the real service graph: single and double service faults during a maneuver must not lose the
+vehicle, the maneuver, a command or an alarm.
+
+Each case flies the 93-min eigenaxis +XVV -> -XVV at beta = 0 in lockstep (as graph.eigenaxis) and, at 40 % of it,
+SIGKILLs or SIGSTOPs real service processes. Then, as for the same run without the fault:
+- the launcher restarts the service (kill: <= 2 s wall from the fault to the new process; stop: the monitor reports
+  it LOST within 2 s and the launcher SIGKILLs and restarts it within 5 s);
+- the maneuver COMPLETES (each lifecycle state exactly once: nothing lost or re-executed) with the measured final
+  attitude <= 0.5 deg from -XVV; propellant within 5 % of the plan's prediction (graph.eigenaxis flies +0.7 %);
+- no attitude jump: every attitude line of the flight tracks the reference within 0.5 deg (a simulator restarted
+  from its initial attitude would be ~56 deg off at 40 %), and the propellant counter never decreases;
+- the lockstep clock never timed out on a tick (a restarted peer answers the tick in flight at once).
+thermal_kill flies the frozen-sun pitch instead, so that an alarm exists before the fault: after the restart the
+alarm is still listed (`gnc-ground alarms`) and is acknowledged by its old id.
+
+Usage: test_faults.py CASE --bin-dir DIR --repo DIR      (cases: see CASES)
+Runs on the harness of test_graph.py (private domain per case, cleanup of every process and /dev/shm segment).
+"""
+import argparse
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import test_graph as g  # noqa: E402
+
+FAULT_DOMAINS = {"kill_actuator": 61, "kill_planner": 62, "kill_ephemeris": 63, "kill_thermal": 64,
+                 "kill_actuator_and_planner": 65, "stop_actuator": 66, "stop_planner": 67, "stop_ephemeris": 68,
+                 "stop_thermal": 69, "thermal_kill_alarm": 70, "soak_2h": 71, "soak_24h": 72}
+g.DOMAINS.update(FAULT_DOMAINS)
+WATCHDOG_S = 290
+RESTART_RE = r"^\[launcher\] +{name} restarted \(restart \d+, cause: (?P<cause>[^)]*)\): (?P<s>[0-9.]+) s after the fault$"
+
+
+def restart_delays(c, name):
+    return [(m.group("cause"), float(m.group("s")))
+            for m in re.finditer(RESTART_RE.format(name=re.escape(name)), c.launcher_output(), re.M)]
+
+
+def wait_restart(c, name, old_pid, timeout):
+    new = c.wait_for(f"a new {name} pid", lambda: (lambda p: p if p not in (None, old_pid) else None)(
+        c.pids().get(name)), timeout)
+    delays = c.wait_for(f"the launcher's restart line for {name}", lambda: restart_delays(c, name) or None, 10)
+    return new, delays[-1]
+
+
+def kill(names):
+    def fault(c, w):
+        pids = c.pids()
+        for name in names:
+            os.kill(pids[name], signal.SIGKILL)
+        g.log(f"SIGKILLed {', '.join(f'{n} (pid {pids[n]})' for n in names)}")
+        for name in names:
+            new, (cause, delay) = wait_restart(c, name, pids[name], 30)
+            g.log(f"{name} restarted as pid {new}: {delay:.2f} s after the fault ({cause})")
+            g.check("signal 9" in cause, f"{name} restart cause '{cause}', expected signal 9")
+            g.check(delay <= 2.0, f"{name} restarted {delay:.2f} s after the kill (limit 2 s)")
+    return fault
+
+
+def stop(name, service):
+    def fault(c, w):
+        pid = c.pids()[name]
+        n_events = len(w.events())
+        os.kill(pid, signal.SIGSTOP)
+        t_stop = time.monotonic()
+        g.log(f"SIGSTOPped {name} (pid {pid})")
+        try:
+            lost = w.wait(f"liveliness LOST of {service}", lambda ev: next(
+                (e for e in ev[n_events:] if e.get("event") == "liveliness" and e["service"] == service
+                 and not e["alive"]), None), 15)
+            t_lost = time.monotonic() - t_stop
+            new, (cause, delay) = wait_restart(c, name, pid, 15)
+        finally:
+            try:
+                os.kill(pid, signal.SIGCONT)  # after 10 s in the issue's test; the launcher has long killed it
+            except ProcessLookupError:
+                pass
+        g.log(f"{service} LOST {t_lost:.2f} s after SIGSTOP (watch); restarted as pid {new} {delay:.2f} s after the fault"
+              f" ({cause})")
+        g.check(t_lost <= 2.0 + 0.5, f"LOST seen {t_lost:.2f} s after the stop (lease 1 s; limit 2 s + the watch's poll)")
+        g.check(cause.startswith("hung"), f"restart cause '{cause}', expected hung")
+        g.check(delay <= 5.0, f"restarted {delay:.2f} s after the stop (limit 5 s)")
+        g.check(g.proc_state(pid) in (None, "Z", "X"), "the stopped process is still there")
+        del lost
+    return fault
+
+
+def fly_eigenaxis_with(c, fault):
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(5.0, 60)
+    cmd = c.new_id("eig")
+    rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", "eigenaxis", "--duration-min", "93",
+                            "--start", "now"], cmd, timeout_s=60)
+    g.check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
+    plan = w.wait_plan(cmd, 30)
+    start, duration = plan["start_t_s"], plan["duration_s"]
+    at = w.wait_sim_time(start + 0.4 * duration, 200)
+    g.log(f"40 % of the maneuver: t={at['t_s']} s, yaw {at['yaw_deg']:.1f} deg, {at['propellant_kg']:.3f} kg used")
+    fault(c, w)
+    done = w.wait(f"COMPLETED or FAILED of {cmd}", lambda ev: next(
+        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
+         and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), 240)
+    g.check(done["state"] == "COMPLETED", f"the maneuver ended {done['state']}: {done.get('reason')}")
+    g.check_lifecycle(w.acks(cmd), cmd)
+    end = w.wait("attitude after the end", lambda ev: next(
+        (e for e in ev if e.get("event") == "attitude" and e["t_s"] >= start + duration), None), 30)
+    err = g.angle_deg(g.quat_from_ypr(end["yaw_deg"], end["pitch_deg"], end["roll_deg"]), g.quat_from_ypr(180, 0, 0))
+    g.check(err <= 0.5, f"final attitude {err:.3f} deg from -XVV (limit 0.5)")
+    flight = [e for e in w.events("attitude") if start <= e["t_s"] <= start + duration]
+    worst = max(flight, key=lambda e: e["attitude_error_deg"])
+    g.check(worst["attitude_error_deg"] <= 0.5, f"tracking error {worst['attitude_error_deg']:.3f} deg at t={worst['t_s']}"
+                                                " (an attitude jump at the restart?)")
+    props = [e["propellant_kg"] for e in sorted(w.events("attitude"), key=lambda e: e["t_s"])]
+    g.check(all(b >= a - 1e-9 for a, b in zip(props, props[1:])), "the propellant counter decreased (state lost)")
+    before = g.attitude_at_or_before(w, start)
+    used = end["propellant_kg"] - before["propellant_kg"]
+    predicted = plan["predicted_propellant_kg"]
+    g.log(f"COMPLETED ({done.get('reason')}); final error {err:.3f} deg, worst tracking {worst['attitude_error_deg']:.3f} deg;"
+          f" propellant {used:.3f} kg vs predicted {predicted:.3f} kg ({100 * (used / predicted - 1):+.1f} %)")
+    g.check(abs(used - predicted) <= 0.05 * predicted, f"propellant {used:.3f} kg not within 5 % of {predicted:.3f} kg")
+    gaps = [l.strip() for l in c.service_log("ephemeris").splitlines() if "unanswered" in l]
+    g.check(not gaps, f"the lockstep clock timed out: {gaps[:3]}")
+    c.stop_graph(lockstep_gaps_allowed=True)
+
+
+def case_thermal_kill_alarm(c):
+    """The frozen-sun pitch from eclipse exit raises an actual rate alarm; the monitor is then SIGKILLed. The
+    restarted monitor lists the alarm again (a fresh `gnc-ground alarms` reads the durable topic) and acknowledges
+    it by its old id; the ack is answered by the restarted monitor."""
+    o = c.orbit
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(5.0, 60)
+    exit_t = (int(o.noon_to_exit_s * 10) + 1) / 10 + 0.1
+    cmd = c.new_id("fs")
+    rc, _ = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40",
+                          "--start", f"t={exit_t:.1f}"], cmd, timeout_s=60)
+    g.check(rc == 0, f"maneuver exited {rc}")
+    alarm = g.wait_actual_rate_alarm(w, cmd, exit_t, 240)
+    g.log(f"alarm {alarm['alarm_id']} RAISED at t={alarm['raised_t_s']} s")
+    kill(["thermal-monitor"])(c, w)
+    time.sleep(1.0)
+    with open(os.path.join(c.tmp, "alarms.json"), "wb") as out:
+        rc = subprocess.call(c.ground_argv("alarms", "--listen-s", "3"), stdout=out, stderr=subprocess.STDOUT, env=c.env)
+    with open(os.path.join(c.tmp, "alarms.json"), errors="replace") as f:
+        listed = [json.loads(l) for l in f if l.startswith("{")]
+    ids = {a.get("alarm_id") for a in listed}
+    g.log(f"after the restart `gnc-ground alarms` (exit {rc}) lists {sorted(i for i in ids if i)}")
+    g.check(alarm["alarm_id"] in ids, f"alarm {alarm['alarm_id']} no longer listed after the restart: {listed}")
+    rc, out = c.command(w, ["ack", alarm["alarm_id"]], c.new_id("ack"), timeout_s=30)
+    g.check(rc == 0, f"ack of the old alarm id exited {rc}: {out}")
+    g.check(g.states(g.acks_of(out))[-1] == "COMPLETED", f"ack lifecycle {g.states(g.acks_of(out))}")
+    status = c.wait_for("thermal status of the restarted monitor", lambda: next(
+        (e for e in reversed(w.events("thermal")) if e["t_s"] > alarm["raised_t_s"]), None), 30)
+    g.log(f"thermal status after the restart: maneuver {status['maneuver_id']}")
+    g.check(status["maneuver_id"] == cmd, "the restarted monitor lost the maneuver context")
+    done = w.wait_ack(cmd, "COMPLETED", 240)
+    g.check_lifecycle(w.acks(cmd), cmd)
+    g.log(f"maneuver COMPLETED at t={done['t_s']} s")
+    c.stop_graph(lockstep_gaps_allowed=True)
+
+
+def rss_kib(pid):
+    with open(f"/proc/{pid}/status") as f:
+        return next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
+
+
+def soak(hours):
+    """A command every simulated 10 min (maneuver, hold, maneuver then abort, in turn) for `hours` of simulated time
+    at the full lockstep rate: every command ends as it should (COMPLETED / COMPLETED / ABORTED), and the resident
+    memory of every service grows by at most 10 % from the end of the first simulated hour to the end."""
+    def run(c):
+        w = c.watch()
+        pids = c.start_graph()
+        flight = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
+        w.wait_sim_time(5.0, 60)
+        end_t, t, k, baseline, outcomes = hours * 3600.0, 600.0, 0, None, []
+        pending_abort = None
+        while t < end_t:
+            w.wait_sim_time(t, 600)
+            if baseline is None and t >= 3600.0:
+                baseline = {n: rss_kib(pids[n]) for n in flight}
+                g.log(f"RSS after the first simulated hour (KiB): {baseline}")
+            kind = k % 3
+            cmd = c.new_id(("man", "hold", "abt")[kind])
+            if pending_abort:
+                rc, out = c.command(w, ["abort"], c.new_id("abort"), timeout_s=60)
+                g.check(rc == 0, f"abort exited {rc}")
+                w.wait_ack(pending_abort, "ABORTED", 60)
+                outcomes.append("ABORTED")
+                pending_abort = None
+            target = ("ypr:20,0,0", None, "+XVV")[kind] if k % 2 == 0 else ("+XVV", None, "ypr:20,0,0")[kind]
+            if kind == 1:
+                rc, out = c.command(w, ["hold"], cmd, timeout_s=60)
+                g.check(rc == 0, f"hold exited {rc}")
+                outcomes.append("COMPLETED")
+            else:
+                rc, out = c.command(w, ["maneuver", "--to", target, "--algorithm", "eigenaxis", "--duration-min", "5",
+                                        "--start", "now"] + (["--wait"] if kind == 0 else []), cmd, timeout_s=120)
+                g.check(rc == 0, f"maneuver to {target} exited {rc}")
+                if kind == 0:
+                    outcomes.append("COMPLETED")
+                else:
+                    w.wait_ack(cmd, "EXECUTING", 60)
+                    pending_abort = cmd
+            k += 1
+            t += 600.0
+        final = {n: rss_kib(pids[n]) for n in flight}
+        g.log(f"RSS at t={end_t:.0f} s (KiB): {final}; {k} commands: {outcomes.count('COMPLETED')} completed, "
+              f"{outcomes.count('ABORTED')} aborted")
+        for n in flight:
+            g.check(c.pids()[n] == pids[n], f"{n} restarted during the soak")
+            growth = final[n] / baseline[n] - 1
+            g.log(f"  {n}: {baseline[n]} -> {final[n]} KiB ({100 * growth:+.1f} %)")
+            g.check(growth <= 0.10, f"{n} RSS grew {100 * growth:.1f} % after the first hour (limit 10 %)")
+        c.stop_graph()
+    return run
+
+
+CASES = {
+    "kill_actuator": lambda c: fly_eigenaxis_with(c, kill(["actuator-sim"])),
+    "kill_planner": lambda c: fly_eigenaxis_with(c, kill(["attitude-planner"])),
+    "kill_ephemeris": lambda c: fly_eigenaxis_with(c, kill(["ephemeris"])),
+    "kill_thermal": lambda c: fly_eigenaxis_with(c, kill(["thermal-monitor"])),
+    "kill_actuator_and_planner": lambda c: fly_eigenaxis_with(c, kill(["actuator-sim", "attitude-planner"])),
+    "stop_actuator": lambda c: fly_eigenaxis_with(c, stop("actuator-sim", "gnc-actuator-sim")),
+    "stop_planner": lambda c: fly_eigenaxis_with(c, stop("attitude-planner", "gnc-attitude-planner")),
+    "stop_ephemeris": lambda c: fly_eigenaxis_with(c, stop("ephemeris", "gnc-ephemeris")),
+    "stop_thermal": lambda c: fly_eigenaxis_with(c, stop("thermal-monitor", "gnc-thermal-monitor")),
+    "thermal_kill_alarm": case_thermal_kill_alarm,
+    "soak_2h": soak(2),
+    "soak_24h": soak(24),
+}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("case", choices=sorted(CASES))
+    ap.add_argument("--bin-dir", required=True)
+    ap.add_argument("--repo", required=True)
+    args = ap.parse_args()
+
+    def on_signal(signum, _frame):
+        raise g.Watchdog(f"signal {signum}" if signum != signal.SIGALRM else f"watchdog: {WATCHDOG_S} s wall")
+    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
+        signal.signal(s, on_signal)
+    signal.alarm(WATCHDOG_S if not args.case.startswith("soak") else int(float(args.case[5:-1]) * 1800))
+    c = g.Case(args.case, args.bin_dir, args.repo)
+    t0 = time.monotonic()
+    failed = True
+    try:
+        CASES[args.case](c)
+        failed = False
+    finally:
+        signal.alarm(0)
+        c.cleanup(failed)
+    g.log(f"{args.case}: PASSED in {time.monotonic() - t0:.1f} s wall")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,2 @@
+gnc_unit_test(runtime_tests event_queue_test.cpp topology_test.cpp)
+target_link_libraries(runtime_tests PRIVATE gnc_runtime)

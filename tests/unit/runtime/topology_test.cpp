@@ -1,0 +1,65 @@
+// The topology file is validated at load: anything a service could misread is an error naming file and key.
+#include "runtime/topology.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace gnc::runtime {
+namespace {
+
+std::string write_file(const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto path = std::filesystem::temp_directory_path() / ("gnc-topology-" + std::to_string(::getpid()) + "-" + info->name() + ".json");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(Topology, TheRepositoryFileNamesEveryServiceAndTheLockstepPeers) {
+  const auto t = load_topology(default_topology_path());
+  const auto& eph = t.of("gnc-ephemeris");
+  ASSERT_EQ(eph.lockstep_required, std::vector<std::string>{"gnc-actuator-sim"});
+  EXPECT_EQ(eph.lockstep_optional.size(), 2u);
+  for (const auto* name : {"gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-rendezvous-planner"})
+    EXPECT_TRUE(t.of(name).writes.count("system/health")) << name;
+  // Every topic someone reads is written by some service or the ground.
+  for (const auto& [name, p] : t.participants)
+    for (const auto& topic : p.reads) {
+      bool written = false;
+      for (const auto& [other, q] : t.participants) written = written || q.writes.count(topic);
+      EXPECT_TRUE(written) << name << " reads " << topic << " which nobody writes";
+    }
+  EXPECT_THROW(t.of("gnc-intruder"), TopologyError);
+}
+
+TEST(Topology, UnknownTopicIsAnErrorNamingTheKey) {
+  const auto path = write_file(R"({"topics": {"a/b": {}}, "participants": {"p": {"reads": ["a/c"]}}})");
+  try {
+    load_topology(path);
+    FAIL() << "accepted an unknown topic";
+  } catch (const TopologyError& e) {
+    EXPECT_NE(std::string(e.what()).find("participants.p.reads: unknown topic 'a/c'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Topology, LockstepPeerMustBeAParticipant) {
+  const auto path = write_file(R"({"topics": {}, "participants": {"clock": {"lockstep": {"required": ["ghost"]}}}})");
+  EXPECT_THROW(load_topology(path), TopologyError);
+  std::filesystem::remove(path);
+}
+
+TEST(Topology, UnknownKeyAndBadJsonAreErrors) {
+  const auto a = write_file(R"({"topics": {}, "participants": {"p": {"read": []}}})");
+  EXPECT_THROW(load_topology(a), TopologyError);
+  const auto b = write_file("{ not json");
+  EXPECT_THROW(load_topology(b), TopologyError);
+  EXPECT_THROW(load_topology("/nonexistent/topology.json"), TopologyError);
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+}  // namespace
+}  // namespace gnc::runtime

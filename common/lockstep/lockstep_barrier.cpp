@@ -89,6 +89,12 @@ bool LockstepBarrier::timed_out(Clock::time_point now, double timeout_s) const {
   return timed_out(now, std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s)));
 }
 
+bool LockstepBarrier::awaiting_lost_required_peer() const {
+  if (!awaiting_answers_) return false;
+  return std::any_of(peers_.begin(), peers_.end(),
+                     [&](const Peer& p) { return p.role == PeerRole::kRequired && p.alive == 0 && wait_state(p) == Wait::kAwaited; });
+}
+
 std::vector<std::string> LockstepBarrier::awaited_peers() const {
   std::vector<std::string> out;
   if (!awaiting_answers_) return out;

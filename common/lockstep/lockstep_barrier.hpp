@@ -64,6 +64,9 @@ class LockstepBarrier {
   void resent(Clock::time_point now);
   std::uint64_t next_tick() const { return last_published_ ? *last_published_ + 1 : 0; }
   std::optional<std::uint64_t> last_published() const { return last_published_; }
+  // Waiting for a required peer whose liveliness is LOST: its supervisor is restarting it, and moving the clock on
+  // would advance time the vehicle never flew, so the caller holds the clock instead of timing out.
+  bool awaiting_lost_required_peer() const;
   // Names of the peers the barrier is waiting for, in the order they were added.
   std::vector<std::string> awaited_peers() const;
   // For the log, e.g. "tick 41: actuator silent (last answered 40, liveliness LOST); thermal ok; planner not

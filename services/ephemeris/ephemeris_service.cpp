@@ -84,6 +84,8 @@ void EphemerisService::on_liveliness(const std::string& peer, const bus::Livelin
 }
 
 void EphemerisService::publish_tick() {
+  if (holding_for_lost_) rt_.log().info("lockstep: the required peer answered again; clock released");
+  holding_for_lost_ = false;
   const std::uint64_t k = barrier_.next_tick();
   const double t = static_cast<double>(k) / options_.rate_hz;
   if (!events_cache_ || t >= events_cache_->next_noon_t_s) events_cache_ = model_.orbit_events(t);
@@ -110,6 +112,9 @@ void EphemerisService::tick_loop() {
     const auto timeout = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.lockstep_timeout_s));
     if (barrier_.ready()) {
       publish_tick();
+    } else if (barrier_.timed_out(clock::now(), timeout) && barrier_.awaiting_lost_required_peer()) {
+      if (!holding_for_lost_) rt_.log().warn("lockstep: holding the clock while a required peer is LOST (" + barrier_.describe_wait() + ")");
+      holding_for_lost_ = true;
     } else if (barrier_.timed_out(clock::now(), timeout)) {
       std::ostringstream msg;
       msg << "lockstep: unanswered for " << options_.lockstep_timeout_s << " s (" << barrier_.describe_wait() << "); moving on";

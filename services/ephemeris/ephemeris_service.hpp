@@ -29,7 +29,8 @@ struct EphemerisOptions {
   std::optional<double> beta_deg;  // synthetic geometry (orbit noon at t = 0) instead of the dated one
   int wait_for_readers = 3;        // ephemeris/state subscribers to wait for before tick 0
   double start_timeout_s = 60.0;
-  double lockstep_timeout_s = 3.0; // a silent required peer is waited for this long, then the clock moves on
+  double lockstep_timeout_s = 3.0; // a silent (alive) required peer is waited for this long, then the clock moves on;
+                                   // a LOST one is waited for until it is back (its supervisor restarts it)
   double duration_s = 0.0;         // stop ticking after this sim time (0: never)
   // Lockstep: tick k+1 needs thermal/status k - lag. The monitor only observes (nothing it publishes feeds the
   // dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick behind, while taking
@@ -62,6 +63,7 @@ class EphemerisService {
 
   lockstep::LockstepBarrier barrier_;
   bool clock_running_ = false;
+  bool holding_for_lost_ = false;  // a required peer is LOST: the clock waits for its restart, no timeout
   std::chrono::steady_clock::time_point next_paced_{};
   std::optional<ephem::OrbitEvents> events_cache_;
   std::uint64_t seq_ = 0;

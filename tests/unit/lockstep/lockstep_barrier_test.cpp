@@ -76,6 +76,23 @@ TEST(LockstepBarrier, RequiredPeerIsWaitedForEvenWhenLost) {
       << b.describe_wait();
 }
 
+TEST(LockstepBarrier, OnlyALostRequiredPeerHoldsTheClockWithoutTimeout) {
+  LockstepBarrier b = graph();
+  b.published(1, kT0);
+  b.on_answer("thermal", 1);
+  b.on_answer("planner", 1);
+  EXPECT_FALSE(b.awaiting_lost_required_peer());  // alive but silent: the caller's timeout applies
+  b.on_liveliness("actuator", 0, -1);
+  EXPECT_TRUE(b.awaiting_lost_required_peer());   // LOST: its restart is awaited
+  b.on_liveliness("actuator", 1, 1);
+  EXPECT_FALSE(b.awaiting_lost_required_peer());
+  b.on_liveliness("planner", 0, -1);               // an optional peer LOST is dropped, never held for
+  EXPECT_FALSE(b.awaiting_lost_required_peer());
+  b.on_liveliness("actuator", 0, -1);
+  b.on_answer("actuator", 1);                      // answered before it was lost: nothing is awaited
+  EXPECT_FALSE(b.awaiting_lost_required_peer());
+}
+
 TEST(LockstepBarrier, LostOptionalPeerIsDroppedAtOnce) {
   LockstepBarrier b = graph();
   b.published(1, kT0);

@@ -215,7 +215,8 @@ void ActuatorSimService::restore(const nlohmann::json& s) {
 }
 
 int ActuatorSimService::run() {
-  rt_.log().info("domain " + std::to_string(rt_.bus().domain_id()) + ", initial attitude " + options_.initial_attitude);
+  rt_.log().info("domain " + std::to_string(rt_.bus().domain_id()) +
+                 (last_ephemeris_ ? std::string(", resuming from the checkpoint") : ", initial attitude " + options_.initial_attitude));
   runtime::ServiceRuntime::Loop loop;
   loop.after_events = [this] {
     if (waiting_) advance();

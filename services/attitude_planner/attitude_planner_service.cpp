@@ -10,6 +10,16 @@ namespace gnc::services {
 namespace {
 
 nlohmann::json quat_json(const math::Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+// An attitude target as resolved: its text may be "current" (the hold at acceptance), so the angles are kept too.
+nlohmann::json target_json(const frames::AttitudeTarget& a) { return {{"text", a.text}, {"ypr_deg", {a.ypr.yaw_deg, a.ypr.pitch_deg, a.ypr.roll_deg}}}; }
+frames::AttitudeTarget target_from(const nlohmann::json& j) {
+  frames::AttitudeTarget a;
+  a.text = j.at("text").get<std::string>();
+  a.ypr.yaw_deg = j.at("ypr_deg").at(0).get<double>();
+  a.ypr.pitch_deg = j.at("ypr_deg").at(1).get<double>();
+  a.ypr.roll_deg = j.at("ypr_deg").at(2).get<double>();
+  return a;
+}
 math::Quat quat_from(const nlohmann::json& j) { return math::Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(), j.at(3).get<double>()); }
 
 }  // namespace
@@ -210,6 +220,10 @@ void AttitudePlannerService::finish_optimal() {
 void AttitudePlannerService::on_attitude(const gnc::AttitudeState& a) {
   ++rt_.counters().samples_in;
   measured_ = a;
+  if (pending_failure_ && executive_) {
+    const auto [id, reason] = *pending_failure_;
+    fail_and_hold_measured(id, reason);
+  }
   judge_completion();
 }
 
@@ -231,13 +245,17 @@ void AttitudePlannerService::judge_completion() {
 }
 
 void AttitudePlannerService::fail_and_hold_measured(const std::string& id, const std::string& reason) {
-  // Hold where the vehicle is (never slew back to an old hold): the measured attitude if known, else the last
-  // reference the vehicle was told to fly.
-  const math::Quat q = measured_ ? bus::from_wire(measured_->q_B_L()) : executive_->current_q_B_L();
-  executive_->end_and_hold(q, rt_.sim_time(), id);
+  // Hold where the vehicle is (never slew back to an old hold). Until the first attitude/state of this process
+  // arrives (it follows the first tick), the executive keeps the restored reference; then the failure is acted on.
+  if (!measured_) {
+    pending_failure_ = std::make_pair(id, reason);
+    return;
+  }
+  pending_failure_.reset();
+  executive_->end_and_hold(bus::from_wire(measured_->q_B_L()), rt_.sim_time(), id);
   verdict_.reset();
   save();
-  rt_.ack(id, gnc::ACK_FAILED, reason + (measured_ ? "; holding the measured attitude" : "; holding the last commanded attitude"));
+  rt_.ack(id, gnc::ACK_FAILED, reason + "; holding the measured attitude");
 }
 
 void AttitudePlannerService::start(const gnc::EphemerisState& e) {
@@ -310,7 +328,7 @@ void AttitudePlannerService::save() {
   if (const auto& p = executive_->plan_in_progress()) {
     nlohmann::json optimal;
     if (p->optimal) optimal = {{"thermal", p->optimal->transcription().thermal()}, {"x", p->optimal->variables()}};
-    plan = {{"id", p->request.id}, {"algorithm", p->request.algorithm}, {"from", p->request.from.text}, {"to", p->request.to.text},
+    plan = {{"id", p->request.id}, {"algorithm", p->request.algorithm}, {"from", target_json(p->request.from)}, {"to", target_json(p->request.to)},
             {"t0_s", p->request.t0_s}, {"duration_s", p->request.duration_s}, {"optimal", optimal}};
   }
   nlohmann::json verdict;
@@ -346,8 +364,8 @@ void AttitudePlannerService::restore(const nlohmann::json& s) {
       maneuver::ResolvedRequest r;
       r.id = p.at("id").get<std::string>();
       r.algorithm = p.at("algorithm").get<std::string>();
-      r.from = frames::parse_attitude(p.at("from").get<std::string>());
-      r.to = frames::parse_attitude(p.at("to").get<std::string>());
+      r.from = target_from(p.at("from"));
+      r.to = target_from(p.at("to"));
       r.t0_s = p.at("t0_s").get<double>();
       r.duration_s = p.at("duration_s").get<double>();
       if (p.at("optimal").is_null()) {
@@ -372,7 +390,8 @@ void AttitudePlannerService::restore(const nlohmann::json& s) {
   } catch (const std::exception& err) {
     ++rt_.counters().errors;
     rt_.log().error(std::string("checkpoint unusable (") + err.what() + "); holding the measured attitude");
-    failed_id = "restart";
+    failed_id = s.contains("plan") && s.at("plan").is_object() && s.at("plan").contains("id") ? s.at("plan").at("id").get<std::string>()
+                                                                                         : std::string("restart");
     failure = std::string("checkpoint unusable: ") + err.what();
   }
   if (!failed_id.empty()) fail_and_hold_measured(failed_id, failure);

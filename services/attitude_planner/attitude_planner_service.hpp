@@ -78,6 +78,7 @@ class AttitudePlannerService {
     math::Quat target_q_B_L;
   };
   std::optional<PendingVerdict> verdict_;
+  std::optional<std::pair<std::string, std::string>> pending_failure_;  // id, reason: acted on at the first measurement
   std::uint64_t seq_ = 0, plan_seq_ = 0;
 
   // OPM/TCOPM: solved off the logic thread in worker_ (declared last: destroyed, i.e. cancelled and joined, first).

@@ -14,7 +14,7 @@ set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
 # The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on
 # its own domain (FAULT_DOMAINS); about 2 min wall each.
 foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuator_and_planner
-             stop_actuator stop_planner stop_ephemeris stop_thermal thermal_kill_alarm)
+             stop_actuator stop_planner stop_ephemeris stop_thermal thermal_kill_alarm kill_planner_while_planning)
   add_test(NAME faults.${case}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})

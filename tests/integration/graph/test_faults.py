@@ -31,7 +31,8 @@ import test_graph as g  # noqa: E402
 
 FAULT_DOMAINS = {"kill_actuator": 61, "kill_planner": 62, "kill_ephemeris": 63, "kill_thermal": 64,
                  "kill_actuator_and_planner": 65, "stop_actuator": 66, "stop_planner": 67, "stop_ephemeris": 68,
-                 "stop_thermal": 69, "thermal_kill_alarm": 70, "soak_2h": 71, "soak_24h": 72}
+                 "stop_thermal": 69, "thermal_kill_alarm": 70, "soak_2h": 71, "soak_24h": 72,
+                 "kill_planner_while_planning": 73}
 g.DOMAINS.update(FAULT_DOMAINS)
 WATCHDOG_S = 290
 RESTART_RE = r"^\[launcher\] +{name} restarted \(restart \d+, cause: (?P<cause>[^)]*)\): (?P<s>[0-9.]+) s after the fault$"
@@ -167,6 +168,35 @@ def case_thermal_kill_alarm(c):
     c.stop_graph(lockstep_gaps_allowed=True)
 
 
+def case_kill_planner_while_planning(c):
+    """An OPM being solved in the planner's worker when the planner is SIGKILLed: the solve cannot be resumed, so
+    the restarted planner ends the maneuver FAILED with the reason and holds the measured attitude -- the vehicle
+    stays where it was (+XVV, tracking within 0.5 deg), no slew, and the next command is accepted."""
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(5.0, 60)
+    cmd = c.new_id("opm")
+    rc, _ = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start", "now"],
+                      cmd, timeout_s=60)
+    g.check(rc == 0, f"maneuver exited {rc}")
+    w.wait_ack(cmd, "PLANNING", 60)
+    kill(["attitude-planner"])(c, w)
+    failed = w.wait(f"FAILED of {cmd}", lambda ev: next(
+        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd and e.get("state") in ("FAILED", "COMPLETED",
+                                                                                                      "PLAN_READY")), None), 60)
+    g.log(f"{cmd}: {failed['state']}: {failed.get('reason')}")
+    g.check(failed["state"] == "FAILED" and "restarted while planning" in failed.get("reason", ""),
+            f"expected FAILED (restarted while planning), got {failed['state']}: {failed.get('reason')}")
+    g.check("measured attitude" in failed.get("reason", ""), "the planner does not hold the measured attitude")
+    after = w.wait_sim_time(failed["t_s"] + 60.0, 60)
+    err = g.angle_deg(g.quat_from_ypr(after["yaw_deg"], after["pitch_deg"], after["roll_deg"]), g.quat_from_ypr(0, 0, 0))
+    g.log(f"60 s after FAILED: {err:.3f} deg from +XVV, tracking error {after['attitude_error_deg']:.3f} deg")
+    g.check(err <= 0.5 and after["attitude_error_deg"] <= 0.5, "the vehicle left its hold after the failed restart")
+    rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)
+    g.check(rc == 0, f"a hold after the failure exited {rc}: {out}")
+    c.stop_graph(lockstep_gaps_allowed=True)
+
+
 def rss_kib(pid):
     with open(f"/proc/{pid}/status") as f:
         return next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
@@ -235,6 +265,7 @@ CASES = {
     "stop_ephemeris": lambda c: fly_eigenaxis_with(c, stop("ephemeris", "gnc-ephemeris")),
     "stop_thermal": lambda c: fly_eigenaxis_with(c, stop("thermal-monitor", "gnc-thermal-monitor")),
     "thermal_kill_alarm": case_thermal_kill_alarm,
+    "kill_planner_while_planning": case_kill_planner_while_planning,
     "soak_2h": soak(2),
     "soak_24h": soak(24),
 }

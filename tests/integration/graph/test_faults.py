@@ -17,7 +17,6 @@ alarm is still listed (`gnc-ground alarms`) and is acknowledged by its old id.
 Usage: test_faults.py CASE --bin-dir DIR --repo DIR      (cases: see CASES)
 Runs on the harness of test_graph.py (private domain per case, cleanup of every process and /dev/shm segment).
 """
-import argparse
 import json
 import os
 import re
@@ -281,27 +280,7 @@ CASES = {
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("case", choices=sorted(CASES))
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--repo", required=True)
-    args = ap.parse_args()
-
-    def on_signal(signum, _frame):
-        raise g.Watchdog(f"signal {signum}" if signum != signal.SIGALRM else f"watchdog: {WATCHDOG_S} s wall")
-    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
-        signal.signal(s, on_signal)
-    signal.alarm(WATCHDOG_S if not args.case.startswith("soak") else int(float(args.case[5:-1]) * 1800))
-    c = g.Case(args.case, args.bin_dir, args.repo)
-    t0 = time.monotonic()
-    failed = True
-    try:
-        CASES[args.case](c)
-        failed = False
-    finally:
-        signal.alarm(0)
-        c.cleanup(failed)
-    g.log(f"{args.case}: PASSED in {time.monotonic() - t0:.1f} s wall")
+    g.run_case(CASES, lambda case: WATCHDOG_S if not case.startswith("soak") else int(float(case[5:-1]) * 1800), __doc__)
 
 
 if __name__ == "__main__":

@@ -1006,29 +1006,35 @@ CASES = {"eigenaxis": case_eigenaxis, "frozen_sun_alarm": case_frozen_sun_alarm,
          "tcopm": case_tcopm}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("case", choices=sorted(CASES))
+def run_case(cases, watchdog_s, doc):
+    """The command line of a graph test driver: CASE --bin-dir DIR --repo DIR; runs cases[CASE] on its Case under a
+    watchdog of watchdog_s(case) wall seconds (below the ctest TIMEOUT, so that the cleanup still runs)."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("case", choices=sorted(cases))
     ap.add_argument("--bin-dir", required=True, help="where gnc-ground and the services are")
     ap.add_argument("--repo", required=True, help="the source tree (deploy/gnc-launch, deploy/graph, deploy/config)")
     args = ap.parse_args()
+    limit = watchdog_s(args.case)
 
     def on_signal(signum, _frame):
-        raise Watchdog(f"signal {signum}" if signum != signal.SIGALRM else "watchdog: "
-                       f"{WATCHDOG_OVERRIDE_S.get(args.case, WATCHDOG_S)} s wall")
+        raise Watchdog(f"signal {signum}" if signum != signal.SIGALRM else f"watchdog: {limit} s wall")
     for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
         signal.signal(s, on_signal)
-    signal.alarm(WATCHDOG_OVERRIDE_S.get(args.case, WATCHDOG_S))
+    signal.alarm(limit)
     c = Case(args.case, args.bin_dir, args.repo)
     t0 = time.monotonic()
     failed = True
     try:
-        CASES[args.case](c)
+        cases[args.case](c)
         failed = False
     finally:
         signal.alarm(0)
         c.cleanup(failed)
     log(f"{args.case}: PASSED in {time.monotonic() - t0:.1f} s wall")
+
+
+def main():
+    run_case(CASES, lambda case: WATCHDOG_OVERRIDE_S.get(case, WATCHDOG_S), __doc__)
 
 
 if __name__ == "__main__":

@@ -29,8 +29,10 @@ struct EphemerisOptions {
   std::optional<double> beta_deg;  // synthetic geometry (orbit noon at t = 0) instead of the dated one
   int wait_for_readers = 3;        // ephemeris/state subscribers to wait for before tick 0
   double start_timeout_s = 60.0;
-  double lockstep_timeout_s = 3.0; // a silent (alive) required peer is waited for this long, then the clock moves on;
-                                   // a LOST one is waited for until it is back (its supervisor restarts it)
+  // A silent (alive) required peer is waited for this long, then the clock moves on; a LOST one is waited for until
+  // it is back (its supervisor restarts it). Longer than the time to report a stopped peer LOST (measured 2.9-3.1 s,
+  // the participant lease), so that a stopped actuator holds the clock instead of being stepped over.
+  double lockstep_timeout_s = 5.0;
   double duration_s = 0.0;         // stop ticking after this sim time (0: never)
   // Lockstep: tick k+1 needs thermal/status k - lag. The monitor only observes (nothing it publishes feeds the
   // dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick behind, while taking

@@ -30,9 +30,10 @@ struct EphemerisOptions {
   int wait_for_readers = 3;        // ephemeris/state subscribers to wait for before tick 0
   double start_timeout_s = 60.0;
   // A silent (alive) required peer is waited for this long, then the clock moves on; a LOST one is waited for until
-  // it is back (its supervisor restarts it). Longer than the time to report a stopped peer LOST (measured 2.9-3.1 s,
-  // the participant lease), so that a stopped actuator holds the clock instead of being stepped over.
-  double lockstep_timeout_s = 5.0;
+  // it is back (its supervisor restarts it). Longer than a supervised restart of a stopped actuator (LOST reported
+  // 2.9-3.1 s after the stop, restart at about 4 s, answering about 1 s later; the clock master itself may learn of
+  // the LOST only when the process is killed), so that a stopped actuator holds the clock instead of being stepped over.
+  double lockstep_timeout_s = 10.0;
   double duration_s = 0.0;         // stop ticking after this sim time (0: never)
   // Lockstep: tick k+1 needs thermal/status k - lag. The monitor only observes (nothing it publishes feeds the
   // dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick behind, while taking

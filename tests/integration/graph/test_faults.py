@@ -244,8 +244,10 @@ def soak(hours):
                 g.check(rc == 0, f"hold exited {rc}")
                 outcomes.append("COMPLETED")
             else:
-                rc, out = c.command(w, ["maneuver", "--to", target, "--algorithm", "eigenaxis", "--duration-min", "5",
-                                        "--start", "now"] + (["--wait"] if kind == 0 else []), cmd, timeout_s=120)
+                # kind 2 lasts longer than the 10-min step, so that the next step aborts it in flight
+                rc, out = c.command(w, ["maneuver", "--to", target, "--algorithm", "eigenaxis", "--duration-min",
+                                        "5" if kind == 0 else "20", "--start", "now"] + (["--wait"] if kind == 0 else []),
+                                    cmd, timeout_s=120)
                 g.check(rc == 0, f"maneuver to {target} exited {rc}")
                 if kind == 0:
                     outcomes.append("COMPLETED")

@@ -20,8 +20,9 @@ std::string write_file(const std::string& text) {
 TEST(Topology, TheRepositoryFileNamesEveryServiceAndTheLockstepPeers) {
   const auto t = load_topology(default_topology_path());
   const auto& eph = t.of("gnc-ephemeris");
-  ASSERT_EQ(eph.lockstep_required, std::vector<std::string>{"gnc-actuator-sim"});
-  EXPECT_EQ(eph.lockstep_optional.size(), 2u);
+  // The vehicle cannot fly a tick without its truth (actuator) or its command (planner): both hold the clock.
+  ASSERT_EQ(eph.lockstep_required, (std::vector<std::string>{"gnc-actuator-sim", "gnc-attitude-planner"}));
+  ASSERT_EQ(eph.lockstep_optional, std::vector<std::string>{"gnc-thermal-monitor"});
   for (const auto* name : {"gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-rendezvous-planner"})
     EXPECT_TRUE(t.of(name).writes.count("system/health")) << name;
   // Every topic someone reads is written by some service or the ground.

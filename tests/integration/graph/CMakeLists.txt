@@ -9,6 +9,8 @@ foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_re
 endforeach()
 # OPM: waits for the next orbit noon (93 min of sim time) and flies 93 min, plus the solves (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
+# frozen-sun: 93 min of sim time to orbit noon, then ~20 min to the actual alarm (see WATCHDOG_OVERRIDE_S)
+set_tests_properties(graph.frozen_sun_alarm PROPERTIES TIMEOUT 450)
 # TCOPM at beta -75: waits one orbit + 25 min of sim time for its start and flies 93 min (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
 # The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on

@@ -36,7 +36,8 @@ DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_re
            "optimal_reject_abort": 56, "tcopm": 57}
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
-WATCHDOG_OVERRIDE_S = {"opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
+WATCHDOG_OVERRIDE_S = {"frozen_sun_alarm": 420,   # 93 min of sim time to noon + 20 min to the alarm: slow when loaded
+                       "opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
                        "tcopm": 870}  # 118 min of sim time to the start, 93 min of flight: ctest TIMEOUT 900
 EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
@@ -591,7 +592,7 @@ def case_frozen_sun_alarm(c):
         f"predicted alarms {[a['kind'] for a in predicted]}")
     entry = noon + o.noon_to_entry_s
     t0 = time.monotonic()
-    alarm = wait_actual_rate_alarm(w, cmd, noon, 200)
+    alarm = wait_actual_rate_alarm(w, cmd, noon, 330)
     log(f"actual rate alarm {alarm['alarm_id']} RAISED at t={alarm['raised_t_s']} s (noon + "
         f"{(alarm['raised_t_s'] - noon) / 60:.1f} min, {time.monotonic() - t0:.0f} s wall after the plan): "
         f"{alarm['message']}")

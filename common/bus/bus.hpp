@@ -89,6 +89,7 @@ class Writer : private fdds::DataWriterListener {
     writer_ = bus.publisher()->create_datawriter_with_profile(bus.topic<PubSubType>(spec), "w." + std::string(spec.profile), this,
                                                               fdds::StatusMask::publication_matched());
     if (!writer_) throw BusError("cannot create writer for " + name_ + " (profile w." + std::string(spec.profile) + ")");
+    manual_by_topic_ = writer_->get_qos().liveliness().kind == fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   }
   ~Writer() override { bus_.publisher()->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
@@ -102,6 +103,18 @@ class Writer : private fdds::DataWriterListener {
     ok ? ++written_ : ++failed_;
     if (!ok && failed_ % 100 == 1) report_write_failure(name_, failed_);
     return ok;
+  }
+  // Ends a keyed instance (by the key fields of `key_sample`): once every matched reader has acknowledged the
+  // unregistration, Fast DDS drops the instance from the writer's history, so a finished ack or alarm stops
+  // occupying a transient-local slot and late joiners no longer receive it.
+  bool unregister(const T& key_sample) {
+    T copy = key_sample;
+    return writer_->unregister_instance(&copy, fdds::HANDLE_NIL) == ReturnCode::RETCODE_OK;
+  }
+  // MANUAL_BY_TOPIC liveliness: this writer's logic is alive (a write asserts it too). No-op for a writer whose
+  // profile has another liveliness kind (Fast DDS would log an error for each call).
+  void assert_liveliness() {
+    if (manual_by_topic_) writer_->assert_liveliness();
   }
   int matched() const { return matched_.load(); }
   // Waits until at least `count` readers matched (discovery is not instant: DESIGN notes).
@@ -124,6 +137,7 @@ class Writer : private fdds::DataWriterListener {
   Bus& bus_;
   std::string name_;
   fdds::DataWriter* writer_ = nullptr;
+  bool manual_by_topic_ = false;
   std::atomic<int> matched_{0};
   std::uint64_t written_ = 0, failed_ = 0;
 };

@@ -1,6 +1,6 @@
 #pragma once
-// system/health at 1 Hz wall time. Its writer's liveliness (MANUAL_BY_PARTICIPANT, asserted by the logic loop)
-// lets readers see a dead or hung service within the 1-s lease.
+// system/health at 1 Hz wall time. Its writer's liveliness (MANUAL_BY_TOPIC, asserted by the logic loop) lets
+// readers see a dead or hung service within the 1-s lease.
 #include <chrono>
 #include <string>
 
@@ -29,6 +29,7 @@ class HealthReporter {
   // Publishes when a second of wall time has passed since the last report (or `force`).
   void update(const std::string& state, double last_tick_t_s, const HealthCounters& counters, const std::string& detail,
               bool force = false);
+  void assert_liveliness() { writer_.assert_liveliness(); }
 
  private:
   bus::Writer<gnc::ServiceHealth, gnc::ServiceHealthPubSubType> writer_;

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "runtime/fault_injection.hpp"
 #include "runtime/shutdown.hpp"
 #include "runtime/topology.hpp"
 
@@ -40,6 +41,7 @@ int service_main(CLI::App& app, int argc, char** argv, const std::string& servic
   try {
     const auto config = config::load_config(options.config_path);
     install_shutdown_handlers();
+    install_fault_injection();
     bus::Bus bus({options.domain_id, options.profiles_path, service});
     return run(bus, config);
   } catch (const config::ConfigError& e) {

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
+#include "runtime/fault_injection.hpp"
 #include "runtime/shutdown.hpp"
 
 namespace gnc::runtime {
@@ -112,13 +114,18 @@ void ServiceRuntime::save() {
 int ServiceRuntime::run(const Loop& loop) {
   verify_endpoints();
   while (!shutdown_requested()) {
+    if (hang_injected()) {
+      log_.warn("fault injection: logic loop hung (SIGUSR2); only SIGKILL ends it");
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
     const auto wait = loop.wait ? loop.wait() : std::chrono::milliseconds(20);
     events_.run_for(wait);
     if (loop.after_events) loop.after_events();
     const auto now = std::chrono::steady_clock::now();
     if (now - last_assert_ >= kAssertPeriod) {
-      // MANUAL_BY_PARTICIPANT liveliness: only this loop vouches for the service (DDS threads do not).
-      bus_.participant()->assert_liveliness();
+      // MANUAL_BY_TOPIC liveliness: only this loop vouches for the service's writers (DDS threads do not).
+      health_->assert_liveliness();
+      for (const auto& assert_alive : liveliness_assertions_) assert_alive();
       last_assert_ = now;
     }
     counters_.events_dropped = events_.dropped();

@@ -2,7 +2,7 @@
 // The one service runtime every GN&C service is a thin shell over: its endpoints (checked against the topology
 // file), one logic thread fed by a bounded event queue, ground commands with the ack lifecycle and bounded,
 // persistent de-duplication, a checkpoint restored before the first tick is answered, liveliness asserted by
-// the logic loop (a hung loop is LOST within the 1-s lease), health with deadline and drop counters, and the
+// the logic loop on each of its writers (MANUAL_BY_TOPIC: a hung loop is LOST within the 1-s lease), health with deadline and drop counters, and the
 // run loop. A service keeps only its handlers.
 #include <chrono>
 #include <functional>
@@ -47,7 +47,10 @@ class ServiceRuntime {
   template <typename T, typename PubSubType>
   std::unique_ptr<bus::Writer<T, PubSubType>> writer(const bus::TopicSpec& spec) {
     declare(spec, false);
-    return std::make_unique<bus::Writer<T, PubSubType>>(bus_, spec);
+    auto w = std::make_unique<bus::Writer<T, PubSubType>>(bus_, spec);
+    // The service keeps its writers for as long as run() runs; the loop asserts each one's liveliness.
+    liveliness_assertions_.push_back([p = w.get()] { p->assert_liveliness(); });
+    return w;
   }
   template <typename T, typename PubSubType>
   std::unique_ptr<bus::Reader<T, PubSubType>> reader(const bus::TopicSpec& spec, std::function<void(const T&)> on_sample,
@@ -157,6 +160,7 @@ class ServiceRuntime {
   std::optional<nlohmann::json> restored_;
   nlohmann::json last_state_;
   std::vector<std::function<std::uint64_t()>> deadline_sources_;
+  std::vector<std::function<void()>> liveliness_assertions_;
   std::uint64_t dropped_reported_ = 0;
   std::chrono::steady_clock::time_point last_assert_{};
 };

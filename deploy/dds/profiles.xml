@@ -3,7 +3,10 @@
      both sides set reliability, durability and history explicitly (Fast DDS defaults differ between them).
      Keyed topics (ground/ack by command id, thermal/alarm by alarm id, rendezvous by request id, system/health by
      service) also set resourceLimitsQos: Fast DDS's default max_instances is 10 per writer and per reader, so the
-     11th command of a session would have its acks refused (0 = unbounded; each instance keeps only its depth).
+     11th command of a session would have its acks refused. Writers are bounded (ack 512, alarm 512, strategy 128)
+     above what the services retain: ended commands' acks beyond the newest 128, alarms the tracker pruned (beyond
+     256 acknowledged) and strategies beyond the newest 64 are unregistered, which frees their instance once every
+     reader has acknowledged it. Readers stay unbounded (0): a reader sees the union of several writers.
      Every profile turns data-sharing delivery OFF (Fast DDS turns it on by itself for bounded unkeyed types between
      processes of one host): in Fast DDS 2.9 a data-sharing writer can only reuse a pool slot once every matched
      reader has released it, and after short-lived gnc-ground processes came and went, the actuator's
@@ -40,17 +43,20 @@
     </data_reader>
 
     <!-- attitude/command and attitude/state: control-rate streams, reliable, deadline, liveliness.
-         Liveliness of every service writer is MANUAL_BY_PARTICIPANT with a 1-s lease: it is asserted only by the
-         service's logic loop (runtime::ServiceRuntime::run, every 100 ms) and by its writes, so a hung or stopped
-         loop is LOST within 1 s -- AUTOMATIC would only prove that the DDS threads are alive. Readers request
-         AUTOMATIC (the weakest kind), which matches any writer kind. -->
+         Liveliness of every service writer is MANUAL_BY_TOPIC with a 1-s lease: it is asserted only by the
+         service's logic loop (runtime::ServiceRuntime::run asserts each of its writers every 100 ms) and by its
+         writes, so a hung or stopped loop is LOST within 1 s -- AUTOMATIC would only prove that the DDS threads are
+         alive. Readers request MANUAL_BY_TOPIC too, because Fast DDS 2.9 tracks a matched writer under the
+         *reader's* kind, and because its MANUAL_BY_PARTICIPANT tracking is per kind, not per participant: a sample
+         from *any* live service's writer renewed every MANUAL_BY_PARTICIPANT writer the reader knew
+         (LivelinessManager::assert_liveliness), so a stopped service was reported LOST only when its 3-s
+         participant lease ran out (2.8-3.1 s measured), and alone on the bus in 0.8 s. -->
     <data_writer profile_name="w.attitude_command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -61,7 +67,7 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
     <data_writer profile_name="w.attitude_state">
@@ -69,8 +75,7 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -81,7 +86,7 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
 
@@ -90,8 +95,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
       <!-- a sample lost on the way (e.g. a full shared-memory port) is repaired at the next heartbeat: 100 ms, not
            the 3-s default that would stall a lockstep tick for seconds -->
@@ -101,13 +105,13 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>50</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
 
     <!-- thermal/alarm: on change, transient-local, keyed by alarm id, last states per alarm -->
     <data_writer profile_name="w.thermal_alarm">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>512</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.thermal_alarm">
@@ -127,7 +131,7 @@
 
     <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states -->
     <data_writer profile_name="w.ground_ack">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>512</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.ground_ack">
@@ -150,15 +154,14 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>MANUAL_BY_PARTICIPANT</kind><lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_writer>
     <data_reader profile_name="r.system_health">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
     <!-- rendezvous/request: on demand, reliable, volatile (a request is not replayed to a restarted planner) -->
@@ -173,7 +176,7 @@
 
     <!-- rendezvous/strategy: keyed by request id, transient-local, last 1 per request -->
     <data_writer profile_name="w.rendezvous_strategy">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>128</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.rendezvous_strategy">

@@ -39,6 +39,10 @@ void ActuatorSimService::on_planner_liveliness(const bus::LivelinessChange& c) {
   if (waiting_) advance();
 }
 
+bool ActuatorSimService::planner_present() const {
+  return planner_alive_ > 0 || (planner_alive_ < 0 && command_reader_ && command_reader_->matched() > 0);
+}
+
 void ActuatorSimService::on_command(const gnc::AttitudeCommand& c) {
   ++rt_.counters().samples_in;
   const std::uint64_t tick = c.header().stamp().tick();
@@ -140,7 +144,7 @@ void ActuatorSimService::advance() {
       continue;
     }
     // The command answering tick prev must be in before stepping over [t_prev, t_k] (while the planner streams).
-    const bool need_command = planner_streaming_ && planner_alive_ > 0 && (!last_command_tick_ || *last_command_tick_ < prev);
+    const bool need_command = planner_streaming_ && planner_present() && (!last_command_tick_ || *last_command_tick_ < prev);
     if (need_command) {
       if (!waiting_) {
         waiting_ = true;

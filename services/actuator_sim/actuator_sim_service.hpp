@@ -54,8 +54,12 @@ class ActuatorSimService {
   std::optional<gnc::AttitudeState> last_answer_;            // attitude/state published for that tick
   std::map<std::uint64_t, gnc::EphemerisState> pending_;     // received, not yet processed
   std::optional<std::uint64_t> last_command_tick_;
-  bool planner_streaming_ = false;
-  int planner_alive_ = 0;
+  // A planner is expected to stream one command per tick until it says otherwise or is LOST; before its first
+  // liveliness report, a matched attitude/command writer counts as present. Waiting for it from the very first
+  // tick is what keeps a pipelined lockstep run identical to a strict one (docs/architecture.md, lockstep).
+  bool planner_streaming_ = true;
+  int planner_alive_ = -1;  // alive writers of attitude/command; -1: no liveliness report yet
+  bool planner_present() const;
   std::map<double, std::string> command_ids_;                // command time → ground command id (last 64)
   std::string active_command_id_;
   std::chrono::steady_clock::time_point waiting_since_{};

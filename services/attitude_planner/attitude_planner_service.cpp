@@ -28,8 +28,10 @@ AttitudePlannerService::AttitudePlannerService(runtime::ServiceRuntime& rt, cons
     : rt_(rt), config_(config), options_(options) {
   command_writer_ = rt_.writer<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>(bus::kAttitudeCommand);
   plan_writer_ = rt_.writer<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType>(bus::kPlanManeuver);
-  // Only the newest tick is answered: a restarted planner's history burst is not replayed.
-  ephemeris_reader_ = rt_.latest_reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>(
+  // Every tick is answered, in order (ticks up to the last one answered are not: a restart's history burst). A
+  // pipelined clock publishes several ticks ahead, and answering only the newest would leave the actuator to
+  // extrapolate an older command: the run would depend on timing.
+  ephemeris_reader_ = rt_.reader<gnc::EphemerisState, gnc::EphemerisStatePubSubType>(
       bus::kEphemerisState, [this](const gnc::EphemerisState& e) { on_ephemeris(e); });
   attitude_reader_ = rt_.latest_reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>(
       bus::kAttitudeState, [this](const gnc::AttitudeState& a) { on_attitude(a); });

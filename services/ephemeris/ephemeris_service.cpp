@@ -15,10 +15,14 @@ bus::ScenarioGeometry scenario_from(const config::IssConfig& config, const Ephem
 EphemerisService::EphemerisService(runtime::ServiceRuntime& rt, const config::IssConfig& config, const EphemerisOptions& options)
     : rt_(rt), options_(options), scenario_(scenario_from(config, options)), model_(bus::make_ephemeris_model(config.orbit, scenario_)) {
   const auto& lockstep = rt_.topology();
-  for (const auto& name : lockstep.lockstep_required) barrier_.add_peer(name, lockstep::PeerRole::kRequired);
+  // Pipelining: the ephemeris does not depend on the attitude, so the clock may run `pipeline_ticks` ahead of the
+  // last answered tick. Every peer still consumes tick k and the command of tick k in order, so the run is the
+  // same sample for sample; only the number of ticks in flight changes.
+  const auto pipeline = static_cast<std::uint64_t>(options_.pipeline_ticks);
+  for (const auto& name : lockstep.lockstep_required) barrier_.add_peer(name, lockstep::PeerRole::kRequired, pipeline);
   for (const auto& name : lockstep.lockstep_optional)
     barrier_.add_peer(name, lockstep::PeerRole::kOptional,
-                      name == "gnc-thermal-monitor" ? static_cast<std::uint64_t>(options_.thermal_lag_ticks) : 0);
+                      pipeline + (name == "gnc-thermal-monitor" ? static_cast<std::uint64_t>(options_.thermal_lag_ticks) : 0));
   if (const auto& saved = rt_.restored_state()) {
     const auto last = saved->at("last_published_tick");
     if (!last.is_null()) barrier_.resume_after(last.get<std::uint64_t>());
@@ -74,13 +78,18 @@ bool EphemerisService::finished() const {
 
 void EphemerisService::on_answer(const std::string& peer, std::uint64_t tick) {
   barrier_.on_answer(peer, tick);
-  if (clock_running_ && options_.time_scale == 0.0 && !finished() && barrier_.ready()) publish_tick();
+  publish_ready_ticks();
+}
+
+// Lockstep: every tick the barrier allows now (one in strict lockstep, up to the pipeline depth otherwise).
+void EphemerisService::publish_ready_ticks() {
+  while (clock_running_ && options_.time_scale == 0.0 && !finished() && barrier_.ready()) publish_tick();
 }
 
 void EphemerisService::on_liveliness(const std::string& peer, const bus::LivelinessChange& change) {
   barrier_.on_liveliness(peer, change.alive_count, change.alive_count_change);
   if (change.alive_count == 0) rt_.log().warn(peer + " lost liveliness: not waited for until it answers again");
-  if (clock_running_ && options_.time_scale == 0.0 && !finished() && barrier_.ready()) publish_tick();
+  publish_ready_ticks();
 }
 
 void EphemerisService::publish_tick() {
@@ -111,7 +120,7 @@ void EphemerisService::tick_loop() {
   if (options_.time_scale == 0.0) {
     const auto timeout = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.lockstep_timeout_s));
     if (barrier_.ready()) {
-      publish_tick();
+      publish_ready_ticks();
     } else if (barrier_.timed_out(clock::now(), timeout) && barrier_.awaiting_lost_required_peer()) {
       if (!holding_for_lost_) rt_.log().warn("lockstep: holding the clock while a required peer is LOST (" + barrier_.describe_wait() + ")");
       holding_for_lost_ = true;

@@ -39,6 +39,7 @@ struct EphemerisOptions {
   // dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick behind, while taking
   // its hop off the clock's critical path (bench/graph_rate).
   int thermal_lag_ticks = 0;
+  int pipeline_ticks = 0;  // lockstep ticks the clock may run ahead of the last answered one
 };
 
 class EphemerisService {
@@ -52,6 +53,7 @@ class EphemerisService {
   void on_liveliness(const std::string& peer, const bus::LivelinessChange& change);
   bool finished() const;
   void publish_tick();
+  void publish_ready_ticks();
   void tick_loop();
   nlohmann::json snapshot() const;
 

@@ -1,5 +1,8 @@
 // gnc-ephemeris: the simulation clock and orbit/sun ephemeris of the GN&C bus.
 #include "ephemeris_service.hpp"
+#include "spacecraft/actuator_sim.hpp"
+
+#include <sstream>
 
 int main(int argc, char** argv) {
   using namespace gnc;
@@ -22,9 +25,23 @@ int main(int argc, char** argv) {
   app.add_option("--thermal-lag-ticks", options.thermal_lag_ticks,
                  "Lockstep: tick k+1 waits for thermal/status k-N (0: strict lockstep; 1 takes the monitor off the critical path)")
       ->check(CLI::Range(0, 10))->capture_default_str();
+  app.add_option("--pipeline-ticks", options.pipeline_ticks,
+                 "Lockstep: tick k may be published once every peer answered tick k-N (0: strict lockstep; the run is "
+                 "the same sample for sample at any N). N ticks must stay within the actuator's 1-s command look-ahead")
+      ->check(CLI::Range(0, 32))->capture_default_str();
   app.add_option("--duration-s", options.duration_s, "Stop ticking after this sim time (0: never)")->check(CLI::Range(0.0, 1e9));
   return runtime::service_main(app, argc, argv, "gnc-ephemeris", common, [&](bus::Bus& bus, const config::IssConfig& config) {
     if (!*rate) options.rate_hz = config.control_rate_hz;
+    // The planner answers up to N ticks ahead of the vehicle, and the actuator refuses commands more than its
+    // command timeout (1 s) ahead of its time: beyond that the commands of the run would depend on timing.
+    const double look_ahead_s = spacecraft::ActuatorSimOptions{}.command_timeout_s;
+    if (options.pipeline_ticks > 0 && options.pipeline_ticks >= look_ahead_s * options.rate_hz)
+    {
+      std::ostringstream why;
+      why << "--pipeline-ticks " << options.pipeline_ticks << " at " << options.rate_hz << " Hz reaches the actuator's "
+          << look_ahead_s << "-s command look-ahead (use fewer than " << look_ahead_s * options.rate_hz << ")";
+      throw runtime::StartupError(why.str());
+    }
     if (*beta) options.beta_deg = beta_deg;
     runtime::ServiceRuntime rt(bus, "gnc-ephemeris", common);
     services::EphemerisService service(rt, config, options);

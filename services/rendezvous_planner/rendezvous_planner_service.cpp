@@ -209,6 +209,12 @@ void RendezvousPlannerService::on_result(gnc::RendezvousStrategy s) {
   }
   if (strategy_writer_->write(s)) {
     ++rt_.counters().samples_out;
+    // Strategies stay available to late joiners for the newest requests only (the writer's instances are bounded).
+    for (const auto& old_id : delivered_.finish(id)) {
+      gnc::RendezvousStrategy key;
+      key.request_id(old_id);
+      if (!strategy_writer_->unregister(key)) rt_.log().warn("could not unregister the strategy of request " + old_id);
+    }
   } else {
     ++rt_.counters().errors;
     rt_.log().error("request " + id + ": cannot write rendezvous/strategy");

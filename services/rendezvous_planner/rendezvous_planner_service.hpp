@@ -15,6 +15,7 @@
 
 #include "bus/bus.hpp"
 #include "persist/command_dedupe.hpp"
+#include "runtime/finished_instances.hpp"
 #include "runtime/service_runtime.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
 
@@ -39,6 +40,7 @@ class RendezvousPlannerService {
   runtime::ServiceRuntime& rt_;
   std::unique_ptr<bus::Writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>> strategy_writer_;
   std::unique_ptr<bus::Reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>> request_reader_;
+  runtime::FinishedInstances delivered_{64};  // newest delivered strategies kept on the transient-local writer
   persist::CommandDedupe seen_requests_;  // request ids, bounded and checkpointed (a repeat is never recomputed)
   std::uint64_t seq_ = 0;
 

@@ -79,6 +79,7 @@ void ThermalMonitorService::publish(const thermal::Alarm& alarm, double t_s) {
   m.direction_B(bus::to_wire(alarm.direction_B));
   m.message(alarm.message.substr(0, 160));
   if (!alarm_writer_->write(m)) ++rt_.counters().errors;
+  alarms_on_bus_.insert(alarm.id);
   rt_.log().info(std::string(alarm.predicted ? "predicted alarm " : "alarm ") + alarm.id + " " + state_name(alarm.state) + ": " + alarm.message);
   dirty_ = true;
 }
@@ -164,11 +165,27 @@ void ThermalMonitorService::on_ground_command(const gnc::GroundCommand& c) {
     ++rt_.counters().commands_accepted;
     rt_.ack(id, gnc::ACK_ACCEPTED);
     for (const auto& alarm : acked) publish(alarm, rt_.sim_time());
+    unregister_pruned_alarms();
     save();
     rt_.ack(id, gnc::ACK_COMPLETED, std::to_string(acked.size()) + " alarm(s) acknowledged");
   } catch (const std::invalid_argument& e) {
     ++rt_.counters().commands_rejected;
     rt_.ack(id, gnc::ACK_REJECTED, e.what());
+  }
+}
+
+// The tracker keeps the newest acknowledged alarms only; an alarm it pruned is unregistered from the transient-
+// local writer too, so neither the tracker nor the writer's instances grow in a long run.
+void ThermalMonitorService::unregister_pruned_alarms() {
+  for (auto it = alarms_on_bus_.begin(); it != alarms_on_bus_.end();) {
+    if (alarms_.alarms().count(*it)) {
+      ++it;
+      continue;
+    }
+    gnc::SsvAlarm key;
+    key.alarm_id(*it);
+    if (!alarm_writer_->unregister(key)) rt_.log().warn("could not unregister pruned alarm " + *it);
+    it = alarms_on_bus_.erase(it);
   }
 }
 

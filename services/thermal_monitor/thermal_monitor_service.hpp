@@ -10,6 +10,7 @@
 // ground/ack, system/health.
 #include <chrono>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "config/iss_config.hpp"
@@ -37,6 +38,7 @@ class ThermalMonitorService {
   void on_ground_command(const gnc::GroundCommand& c);
   void process(const gnc::EphemerisState& e, const gnc::AttitudeState& a);
   void publish(const thermal::Alarm& alarm, double t_s);
+  void unregister_pruned_alarms();
   void save();
   void restore(const nlohmann::json& state);
 
@@ -59,6 +61,7 @@ class ThermalMonitorService {
   std::uint64_t last_tick_ = 0;
   double min_window_avg_ = -1.0;
   std::uint64_t seq_ = 0, alarm_seq_ = 0;
+  std::set<std::string> alarms_on_bus_;  // alarm ids this writer has published and not unregistered
   bool dirty_ = false;
   std::chrono::steady_clock::time_point last_save_{};
 };

@@ -16,11 +16,19 @@ set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
 # The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on
 # its own domain (FAULT_DOMAINS); about 2 min wall each.
 foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuator_and_planner
-             stop_actuator stop_planner stop_ephemeris stop_thermal thermal_kill_alarm kill_planner_while_planning)
+             stop_actuator stop_planner stop_ephemeris stop_thermal hang_actuator hang_planner thermal_kill_alarm
+             kill_planner_while_planning)
   add_test(NAME faults.${case}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 310 PROCESSORS 2)
+endforeach()
+# The same kills during an OPM flight: 93 min of sim time to orbit noon, the solve, 93 min of flight (WATCHDOG_OPM_S)
+foreach(case opm_kill_planner opm_kill_actuator)
+  add_test(NAME faults.${case}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
+                   --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+  set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)
 endforeach()
 # Memory flat over a long run with a command every simulated 10 min (2 h and 24 h of sim time). Both carry the label
 # "soak", excluded from the default test preset (run them with ctest -L soak): the 2-h one has not yet passed a full
@@ -31,3 +39,8 @@ set_tests_properties(faults.soak_2h PROPERTIES LABELS soak TIMEOUT 1800 PROCESSO
 add_test(NAME faults.soak_24h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_24h
                                       --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults.soak_24h PROPERTIES LABELS soak TIMEOUT 43200 PROCESSORS 2)
+# Pipelined lockstep flies the same run as strict lockstep (test_lockstep.py): the graph twice, ~1 min wall each.
+add_test(NAME lockstep.pipeline_same_run
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lockstep.py pipeline_same_run
+                 --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(lockstep.pipeline_same_run PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)

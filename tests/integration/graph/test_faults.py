@@ -4,14 +4,15 @@ vehicle, the maneuver, a command or an alarm.
 
 Each case flies the 93-min eigenaxis +XVV -> -XVV at beta = 0 in lockstep (as graph.eigenaxis) and, at 40 % of it,
 SIGKILLs or SIGSTOPs real service processes. Then, as for the same run without the fault:
-- the launcher restarts the service (kill: <= 2 s wall from the fault to the new process; stop: the monitor reports
-  it LOST within 3.5 s -- measured at the 3-s participant lease, not the writers' 1-s one -- and the launcher
-  SIGKILLs and restarts it within 5 s);
+- the launcher restarts the service (kill: <= 2 s wall from the fault to the new process; stop (SIGSTOP) and hang
+  (the logic loop stopped by the fault-injection hook while the DDS threads run): the monitor reports it LOST within
+  2 s -- the writers' 1-s liveliness lease -- and the launcher SIGKILLs and restarts it within 5 s);
 - the maneuver COMPLETES (each lifecycle state exactly once: nothing lost or re-executed) with the measured final
   attitude <= 0.5 deg from -XVV; propellant within 5 % of the plan's prediction (graph.eigenaxis flies +0.7 %);
 - no attitude jump: every attitude line of the flight tracks the reference within 0.5 deg (a simulator restarted
   from its initial attitude would be ~56 deg off at 40 %), and the propellant counter never decreases;
 - the lockstep clock never timed out on a tick (a restarted peer answers the tick in flight at once).
+opm_kill_planner / opm_kill_actuator fly the OPM of graph.opm (from orbit noon) with the same fault at 40 %.
 thermal_kill flies the frozen-sun pitch instead, so that an alarm exists before the fault: after the restart the
 alarm is still listed (`gnc-ground alarms`) and is acknowledged by its old id.
 
@@ -32,9 +33,11 @@ import test_graph as g  # noqa: E402
 FAULT_DOMAINS = {"kill_actuator": 61, "kill_planner": 62, "kill_ephemeris": 63, "kill_thermal": 64,
                  "kill_actuator_and_planner": 65, "stop_actuator": 66, "stop_planner": 67, "stop_ephemeris": 68,
                  "stop_thermal": 69, "thermal_kill_alarm": 70, "soak_2h": 71, "soak_24h": 72,
-                 "kill_planner_while_planning": 73}
+                 "kill_planner_while_planning": 73, "opm_kill_planner": 74, "opm_kill_actuator": 75,
+                 "hang_actuator": 77, "hang_planner": 78}
 g.DOMAINS.update(FAULT_DOMAINS)
 WATCHDOG_S = 290
+WATCHDOG_OPM_S = 420  # the OPM cases wait 93 min of sim time for orbit noon, solve, then fly 93 min: ctest TIMEOUT 450
 RESTART_RE = r"^\[launcher\] +{name} restarted \(restart \d+, cause: (?P<cause>[^)]*)\): (?P<s>[0-9.]+) s after the fault$"
 
 
@@ -64,19 +67,20 @@ def kill(names):
     return fault
 
 
-def stop(name, service):
-    """SIGSTOP: the launcher's monitor (gnc-ground watch --liveliness) must report the service LOST (see the limit
-    below) and the launcher SIGKILL and restart it within 5 s of the stop. Timed from the launcher's own lines, which is the
-    detection path an operator relies on. (A full `watch` on a loaded machine may report the LOST later: measured
-    once at 3.1 s, i.e. only when the process was killed; its verdict is logged, not asserted.)"""
+def stop(name, service, how=signal.SIGSTOP):
+    """SIGSTOP (the whole process frozen) or, with how=SIGUSR2 and the fault-injection hook on, a hung logic loop in
+    a process whose DDS threads keep running: the launcher's monitor (gnc-ground watch --liveliness) must report the
+    service LOST within 2 s (the writers' 1-s MANUAL_BY_TOPIC lease, asserted only by the logic loop, plus
+    margin) and the launcher SIGKILL and restart it within 5 s of the fault. Timed from the launcher's own lines,
+    which is the detection path an operator relies on; the test's own full `watch` verdict is logged."""
     def fault(c, w):
         pid = c.pids()[name]
         lost_re = rf"^\[launcher\] +{re.escape(name)} liveliness lost"
         n_lost = len(re.findall(lost_re, c.launcher_output(), re.M))
         n_events = len(w.events())
-        os.kill(pid, signal.SIGSTOP)
+        os.kill(pid, how)
         t_stop = time.monotonic()
-        g.log(f"SIGSTOPped {name} (pid {pid})")
+        g.log(f"{signal.Signals(how).name} to {name} (pid {pid})")
         try:
             c.wait_for(f"the launcher's 'liveliness lost' line for {name}",
                        lambda: len(re.findall(lost_re, c.launcher_output(), re.M)) > n_lost, 15)
@@ -92,34 +96,42 @@ def stop(name, service):
                 pass
         watch_lost = next((e for e in w.events()[n_events:] if e.get("event") == "liveliness" and e["service"] == service
                            and not e["alive"]), None)
-        g.log(f"{service}: LOST reported by the launcher's monitor {t_lost:.2f} s after SIGSTOP; restarted as pid {new} "
-              f"{t_restart:.2f} s after the stop ({cause}); the test's full watch {'saw' if watch_lost else 'has not seen'} the LOST")
-        # The writers' MANUAL_BY_PARTICIPANT lease is 1 s, but with Fast DDS 2.9 here a stopped participant was
-        # reported LOST only at its 3-s participant lease (measured 2.9-3.1 s); the limit is that lease plus margin,
-        # and the restart (LOST + the launcher's 1-s grace) must still come within 5 s.
-        g.check(t_lost <= 3.5, f"LOST reported {t_lost:.2f} s after the stop (participant lease 3 s; limit 3.5 s)")
+        g.log(f"{service}: LOST reported by the launcher's monitor {t_lost:.2f} s after the fault; restarted as pid {new} "
+              f"{t_restart:.2f} s after it ({cause}); the test's full watch {'saw' if watch_lost else 'has not seen'} the LOST")
+        # The lease is 1 s (MANUAL_BY_TOPIC; with MANUAL_BY_PARTICIPANT, Fast DDS 2.9 let any live service renew it
+        # and a stopped service was LOST only at its 3-s participant lease). The restart adds the launcher's 1-s grace.
+        g.check(t_lost <= 2.0, f"LOST reported {t_lost:.2f} s after the fault (lease 1 s; limit 2 s)")
         g.check(cause.startswith("hung"), f"restart cause '{cause}', expected hung")
         g.check(t_restart <= 5.0, f"restarted {t_restart:.2f} s after the stop (limit 5 s)")
         g.check(g.proc_state(pid) in (None, "Z", "X"), "the stopped process is still there")
     return fault
 
 
-def fly_eigenaxis_with(c, fault):
+def fly_with(c, fault, algorithm="eigenaxis", fault_injection=False):
+    """Flies +XVV -> -XVV in 93 min with `algorithm` (eigenaxis: at once; opm: from the next orbit noon, as
+    graph.opm) and injects `fault` at 40 % of the flight (fault_injection: the services' SIGUSR2 hang hook on)."""
+    if fault_injection:
+        c.env["GNC_FAULT_INJECTION"] = "hang-on-sigusr2"
     w = c.watch()
     c.start_graph()
     w.wait_sim_time(5.0, 60)
-    cmd = c.new_id("eig")
-    rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", "eigenaxis", "--duration-min", "93",
-                            "--start", "now"], cmd, timeout_s=60)
+    cmd = c.new_id(algorithm[:3])
+    start_at = "now" if algorithm == "eigenaxis" else "orbit-noon"
+    rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", algorithm, "--duration-min", "93",
+                            "--start", start_at], cmd, timeout_s=60)
     g.check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
+    if algorithm != "eigenaxis":
+        ready = w.wait_verdict(cmd, 120)
+        g.check(ready["state"] == "PLAN_READY", f"the {algorithm} plan was rejected: {ready['reason']}")
     plan = w.wait_plan(cmd, 30)
     start, duration = plan["start_t_s"], plan["duration_s"]
-    at = w.wait_sim_time(start + 0.4 * duration, 200)
+    at = w.wait_sim_time(start + 0.4 * duration, 400)
     g.log(f"40 % of the maneuver: t={at['t_s']} s, yaw {at['yaw_deg']:.1f} deg, {at['propellant_kg']:.3f} kg used")
+    before_fault = [e for e in w.events("attitude") if start <= e["t_s"] <= at["t_s"]]
     fault(c, w)
     done = w.wait(f"COMPLETED or FAILED of {cmd}", lambda ev: next(
         (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
-         and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), 240)
+         and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), 300)
     g.check(done["state"] == "COMPLETED", f"the maneuver ended {done['state']}: {done.get('reason')}")
     g.check_lifecycle(w.acks(cmd), cmd)
     end = w.wait("attitude after the end", lambda ev: next(
@@ -128,16 +140,24 @@ def fly_eigenaxis_with(c, fault):
     g.check(err <= 0.5, f"final attitude {err:.3f} deg from -XVV (limit 0.5)")
     flight = [e for e in w.events("attitude") if start <= e["t_s"] <= start + duration]
     worst = max(flight, key=lambda e: e["attitude_error_deg"])
-    g.check(worst["attitude_error_deg"] <= 0.5, f"tracking error {worst['attitude_error_deg']:.3f} deg at t={worst['t_s']}"
-                                                " (an attitude jump at the restart?)")
+    # The eigenaxis reference is tracked within ~0.13 deg all along, so 0.5 deg anywhere is a jump. An OPM
+    # reference is open-loop unstable and tracked less tightly: there a jump is the error after the fault growing
+    # by more than 0.5 deg over the worst before it.
+    limit = 0.5 if algorithm == "eigenaxis" else max(e["attitude_error_deg"] for e in before_fault) + 0.5
+    g.check(worst["attitude_error_deg"] <= limit, f"tracking error {worst['attitude_error_deg']:.3f} deg at "
+                                                  f"t={worst['t_s']} (limit {limit:.3f}: an attitude jump at the restart?)")
     props = [e["propellant_kg"] for e in sorted(w.events("attitude"), key=lambda e: e["t_s"])]
     g.check(all(b >= a - 1e-9 for a, b in zip(props, props[1:])), "the propellant counter decreased (state lost)")
     before = g.attitude_at_or_before(w, start)
     used = end["propellant_kg"] - before["propellant_kg"]
     predicted = plan["predicted_propellant_kg"]
-    g.log(f"COMPLETED ({done.get('reason')}); final error {err:.3f} deg, worst tracking {worst['attitude_error_deg']:.3f} deg;"
-          f" propellant {used:.3f} kg vs predicted {predicted:.3f} kg ({100 * (used / predicted - 1):+.1f} %)")
-    g.check(abs(used - predicted) <= 0.05 * predicted, f"propellant {used:.3f} kg not within 5 % of {predicted:.3f} kg")
+    g.log(f"COMPLETED ({done.get('reason')}); final error {err:.3f} deg, worst tracking {worst['attitude_error_deg']:.3f} deg"
+          f" (limit {limit:.3f}); propellant {used:.3f} kg vs predicted {predicted:.3f} kg ({100 * (used / predicted - 1):+.1f} %)")
+    # The plan's prediction is a closed-loop flight of the same actuator core: the faultless graph flies it within
+    # +0.7 % (eigenaxis) and within the 10 % graph.opm allows for an OPM (arrival residuals, PWM phasing).
+    tolerance = 0.05 if algorithm == "eigenaxis" else 0.10
+    g.check(abs(used - predicted) <= tolerance * predicted,
+            f"propellant {used:.3f} kg not within {100 * tolerance:.0f} % of {predicted:.3f} kg")
     gaps = [l.strip() for l in c.service_log("ephemeris").splitlines() if "unanswered" in l]
     g.check(not gaps, f"the lockstep clock timed out: {gaps[:3]}")
     c.stop_graph(lockstep_gaps_allowed=True)
@@ -269,15 +289,20 @@ def soak(hours):
 
 
 CASES = {
-    "kill_actuator": lambda c: fly_eigenaxis_with(c, kill(["actuator-sim"])),
-    "kill_planner": lambda c: fly_eigenaxis_with(c, kill(["attitude-planner"])),
-    "kill_ephemeris": lambda c: fly_eigenaxis_with(c, kill(["ephemeris"])),
-    "kill_thermal": lambda c: fly_eigenaxis_with(c, kill(["thermal-monitor"])),
-    "kill_actuator_and_planner": lambda c: fly_eigenaxis_with(c, kill(["actuator-sim", "attitude-planner"])),
-    "stop_actuator": lambda c: fly_eigenaxis_with(c, stop("actuator-sim", "gnc-actuator-sim")),
-    "stop_planner": lambda c: fly_eigenaxis_with(c, stop("attitude-planner", "gnc-attitude-planner")),
-    "stop_ephemeris": lambda c: fly_eigenaxis_with(c, stop("ephemeris", "gnc-ephemeris")),
-    "stop_thermal": lambda c: fly_eigenaxis_with(c, stop("thermal-monitor", "gnc-thermal-monitor")),
+    "kill_actuator": lambda c: fly_with(c, kill(["actuator-sim"])),
+    "kill_planner": lambda c: fly_with(c, kill(["attitude-planner"])),
+    "kill_ephemeris": lambda c: fly_with(c, kill(["ephemeris"])),
+    "kill_thermal": lambda c: fly_with(c, kill(["thermal-monitor"])),
+    "kill_actuator_and_planner": lambda c: fly_with(c, kill(["actuator-sim", "attitude-planner"])),
+    "stop_actuator": lambda c: fly_with(c, stop("actuator-sim", "gnc-actuator-sim")),
+    "stop_planner": lambda c: fly_with(c, stop("attitude-planner", "gnc-attitude-planner")),
+    "stop_ephemeris": lambda c: fly_with(c, stop("ephemeris", "gnc-ephemeris")),
+    "stop_thermal": lambda c: fly_with(c, stop("thermal-monitor", "gnc-thermal-monitor")),
+    "opm_kill_planner": lambda c: fly_with(c, kill(["attitude-planner"]), "opm"),
+    "opm_kill_actuator": lambda c: fly_with(c, kill(["actuator-sim"]), "opm"),
+    "hang_actuator": lambda c: fly_with(c, stop("actuator-sim", "gnc-actuator-sim", signal.SIGUSR2), fault_injection=True),
+    "hang_planner": lambda c: fly_with(c, stop("attitude-planner", "gnc-attitude-planner", signal.SIGUSR2),
+                                       fault_injection=True),
     "thermal_kill_alarm": case_thermal_kill_alarm,
     "kill_planner_while_planning": case_kill_planner_while_planning,
     "soak_2h": soak(2),
@@ -286,7 +311,11 @@ CASES = {
 
 
 def main():
-    g.run_case(CASES, lambda case: WATCHDOG_S if not case.startswith("soak") else int(float(case[5:-1]) * 1800), __doc__)
+    def watchdog_s(case):
+        if case.startswith("soak"):
+            return int(float(case[5:-1]) * 1800)
+        return WATCHDOG_OPM_S if case.startswith("opm_") else WATCHDOG_S
+    g.run_case(CASES, watchdog_s, __doc__)
 
 
 if __name__ == "__main__":

@@ -184,17 +184,22 @@ class Case:
 
     def graph_with_ephemeris_beta(self, beta_deg):
         """A copy of default.json in the temp dir whose ephemeris builds the synthetic geometry at beta_deg."""
+        return self.graph_with_ephemeris_args({"--beta-deg": str(beta_deg)}, "graph_beta.json")
+
+    def graph_with_ephemeris_args(self, options, file_name):
+        """A copy of default.json in the temp dir whose ephemeris has these options (set or replaced)."""
         with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
             graph = json.load(f)
         for svc in graph["services"]:
             if svc["name"] == "ephemeris":
                 a = list(svc.get("args", []))
-                if "--beta-deg" in a:
-                    a[a.index("--beta-deg") + 1] = str(beta_deg)
-                else:
-                    a += ["--beta-deg", str(beta_deg)]
+                for option, value in options.items():
+                    if option in a:
+                        a[a.index(option) + 1] = value
+                    else:
+                        a += [option, value]
                 svc["args"] = a
-        path = os.path.join(self.tmp, "graph_beta.json")
+        path = os.path.join(self.tmp, file_name)
         with open(path, "w") as f:
             json.dump(graph, f)
         return path

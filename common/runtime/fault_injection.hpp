@@ -1,0 +1,11 @@
+#pragma once
+// Test hook for the hang the liveliness lease must catch: a logic loop that stops while the process and its DDS
+// threads keep running (SIGSTOP freezes the DDS threads too, so it does not test that path). Off unless the
+// environment has GNC_FAULT_INJECTION=hang-on-sigusr2 (the fault tests set it through the launcher); then SIGUSR2
+// makes the logic loop stop for good: no events handled, no health, no liveliness assertion.
+namespace gnc::runtime {
+
+void install_fault_injection();
+bool hang_injected();
+
+}  // namespace gnc::runtime

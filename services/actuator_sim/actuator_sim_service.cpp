@@ -143,8 +143,14 @@ void ActuatorSimService::advance() {
       pending_.erase(it);
       continue;
     }
-    // The command answering tick prev must be in before stepping over [t_prev, t_k] (while the planner streams).
-    const bool need_command = planner_streaming_ && planner_present() && (!last_command_tick_ || *last_command_tick_ < prev);
+    // The command answering tick prev must be in before stepping over [t_prev, t_k]. In lockstep the clock publishes
+    // tick k only once the planner (a required peer) answered k-1, so that command exists and is waited for whatever
+    // the planner's liveliness says: a restarted planner's writer may be matched by the clock before it is by us,
+    // and stepping on without it put the vehicle in safe hold for ~230 ticks. Paced, it is waited for only while
+    // a live planner streams.
+    const bool lockstep = e.time_scale() == 0.0;
+    const bool need_command =
+        (lockstep || (planner_streaming_ && planner_present())) && (!last_command_tick_ || *last_command_tick_ < prev);
     if (need_command) {
       if (!waiting_) {
         waiting_ = true;

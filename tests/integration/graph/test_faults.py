@@ -313,7 +313,7 @@ CASES = {
 def main():
     def watchdog_s(case):
         if case.startswith("soak"):
-            return int(float(case[5:-1]) * 1800)
+            return int(float(case[5:-1]) * 420)  # 2 h: 840 s (ctest TIMEOUT 900); 70 s measured
         return WATCHDOG_OPM_S if case.startswith("opm_") else WATCHDOG_S
     g.run_case(CASES, watchdog_s, __doc__)
 

@@ -773,8 +773,10 @@ def case_default_graph():
                   f"{name} did not get --state-dir {state}: " + run.log(name)[:400])
         check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): {re.escape(bin_dir)}/gnc-ground --domain 97 "
                         r"watch --liveliness --json$", out, re.M), "the monitor is not gnc-ground watch --liveliness --json")
-        check("hang detection: a service lost for 1 s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
-              "attitude-planner, ephemeris)" in out, "hang detection not on for the four flight services")
+        with open(default) as f:
+            grace = json.load(f)["monitor"]["lost_grace_s"]
+        check(f"hang detection: a service lost for {grace:g} s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
+              "attitude-planner, ephemeris)" in out, f"hang detection not on for the four flight services (grace {grace:g} s)")
 
         os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, "gnc-rendezvous-planner"))
         # The scenario waits (bounded) for the optional service's first lines: it starts last, and a loaded machine

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <string>
@@ -90,6 +91,7 @@ class Writer : private fdds::DataWriterListener {
                                                               fdds::StatusMask::publication_matched());
     if (!writer_) throw BusError("cannot create writer for " + name_ + " (profile w." + std::string(spec.profile) + ")");
     manual_by_topic_ = writer_->get_qos().liveliness().kind == fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    keyed_ = type_.m_isGetKeyDefined;
   }
   ~Writer() override { bus_.publisher()->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
@@ -102,6 +104,7 @@ class Writer : private fdds::DataWriterListener {
     const bool ok = writer_->write(&copy);
     ok ? ++written_ : ++failed_;
     if (!ok && failed_ % 100 == 1) report_write_failure(name_, failed_);
+    if (ok && keyed_) registered_.insert(key_of(copy));
     return ok;
   }
   // Ends a keyed instance (by the key fields of `key_sample`): once every matched reader has acknowledged the
@@ -109,8 +112,13 @@ class Writer : private fdds::DataWriterListener {
   // occupying a transient-local slot and late joiners no longer receive it.
   bool unregister(const T& key_sample) {
     T copy = key_sample;
-    return writer_->unregister_instance(&copy, fdds::HANDLE_NIL) == ReturnCode::RETCODE_OK;
+    if (writer_->unregister_instance(&copy, fdds::HANDLE_NIL) != ReturnCode::RETCODE_OK) return false;
+    registered_.erase(key_of(copy));
+    return true;
   }
+  // Keyed instances this writer has written and not unregistered: with KEEP_LAST depth d its history holds at
+  // most d samples of each (0 for an unkeyed topic, whose history is bounded by its depth alone).
+  std::size_t instances() const { return registered_.size(); }
   // MANUAL_BY_TOPIC liveliness: this writer's logic is alive (a write asserts it too). No-op for a writer whose
   // profile has another liveliness kind (Fast DDS would log an error for each call).
   void assert_liveliness() {
@@ -134,9 +142,17 @@ class Writer : private fdds::DataWriterListener {
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override {
     matched_.store(info.current_count);
   }
+  eprosima::fastrtps::rtps::InstanceHandle_t key_of(T& sample) {
+    eprosima::fastrtps::rtps::InstanceHandle_t handle;
+    type_.getKey(&sample, &handle, false);
+    return handle;
+  }
   Bus& bus_;
   std::string name_;
   fdds::DataWriter* writer_ = nullptr;
+  PubSubType type_;
+  bool keyed_ = false;
+  std::set<eprosima::fastrtps::rtps::InstanceHandle_t> registered_;
   bool manual_by_topic_ = false;
   std::atomic<int> matched_{0};
   std::uint64_t written_ = 0, failed_ = 0;

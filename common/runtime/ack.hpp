@@ -20,6 +20,7 @@ class AckPublisher {
   // Publishes one lifecycle state of `command_id` at sim time t_s (reason clipped to the IDL bound).
   void publish(const std::string& command_id, gnc::AckState state, double t_s, const std::string& reason = "");
   std::size_t retained_finished() const { return finished_.size(); }
+  std::size_t instances() const { return writer_.instances(); }
 
  private:
   bus::Writer<gnc::CommandAck, gnc::CommandAckPubSubType> writer_;

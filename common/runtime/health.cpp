@@ -28,6 +28,7 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.deadline_misses(c.deadline_misses);
   h.events_dropped(c.events_dropped);
   h.duplicates_ignored(c.duplicates_ignored);
+  h.writer_instances(static_cast<std::uint32_t>(c.writer_instances));
   h.restored(c.restored);
   h.detail(detail.substr(0, 160));
   writer_.write(h);

@@ -21,6 +21,7 @@ struct HealthCounters {
   std::uint64_t events_dropped = 0;      // work refused by the full event queue
   std::uint64_t duplicates_ignored = 0;  // ground commands whose id was seen before
   bool restored = false;                 // started from a checkpoint
+  std::uint64_t writer_instances = 0;    // keyed instances registered on its writers (a gauge, not a count)
 };
 
 class HealthReporter {
@@ -30,6 +31,7 @@ class HealthReporter {
   void update(const std::string& state, double last_tick_t_s, const HealthCounters& counters, const std::string& detail,
               bool force = false);
   void assert_liveliness() { writer_.assert_liveliness(); }
+  std::size_t instances() const { return writer_.instances(); }
 
  private:
   bus::Writer<gnc::ServiceHealth, gnc::ServiceHealthPubSubType> writer_;

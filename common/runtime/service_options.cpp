@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "runtime/fault_injection.hpp"
+#include "runtime/memory_policy.hpp"
 #include "runtime/shutdown.hpp"
 #include "runtime/topology.hpp"
 
@@ -35,6 +36,7 @@ bool parse_service_args(CLI::App& app, int argc, char** argv, int& exit_code) {
 
 int service_main(CLI::App& app, int argc, char** argv, const std::string& service, ServiceOptions& options,
                  const std::function<int(bus::Bus&, const config::IssConfig&)>& run) {
+  apply_memory_policy();
   int exit_code = 0;
   if (!parse_service_args(app, argc, argv, exit_code)) return exit_code;
   if (options.topology_path.empty()) options.topology_path = default_topology_path();

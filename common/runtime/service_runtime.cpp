@@ -133,6 +133,9 @@ int ServiceRuntime::run(const Loop& loop) {
     std::uint64_t misses = 0;
     for (const auto& source : deadline_sources_) misses += source();
     counters_.deadline_misses = misses;
+    std::uint64_t instances = health_->instances() + (acks_ ? acks_->instances() : 0);
+    for (const auto& source : instance_sources_) instances += source();
+    counters_.writer_instances = instances;
     health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_, loop.detail ? loop.detail() : "");
   }
   log_.info("shutting down");

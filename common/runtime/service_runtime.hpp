@@ -50,6 +50,7 @@ class ServiceRuntime {
     auto w = std::make_unique<bus::Writer<T, PubSubType>>(bus_, spec);
     // The service keeps its writers for as long as run() runs; the loop asserts each one's liveliness.
     liveliness_assertions_.push_back([p = w.get()] { p->assert_liveliness(); });
+    instance_sources_.push_back([p = w.get()] { return p->instances(); });
     return w;
   }
   template <typename T, typename PubSubType>
@@ -161,6 +162,7 @@ class ServiceRuntime {
   nlohmann::json last_state_;
   std::vector<std::function<std::uint64_t()>> deadline_sources_;
   std::vector<std::function<void()>> liveliness_assertions_;
+  std::vector<std::function<std::size_t()>> instance_sources_;
   std::uint64_t dropped_reported_ = 0;
   std::chrono::steady_clock::time_point last_assert_{};
 };

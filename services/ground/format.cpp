@@ -119,7 +119,7 @@ nlohmann::json to_json(const gnc::ServiceHealth& h) {
   return {{"event", "health"}, {"t_s", h.last_tick_t_s()}, {"service", h.service().to_string()}, {"state", h.state().to_string()},
           {"ticks", h.ticks()}, {"commands_accepted", h.commands_accepted()}, {"commands_rejected", h.commands_rejected()},
           {"errors", h.errors()}, {"deadline_misses", h.deadline_misses()}, {"events_dropped", h.events_dropped()},
-          {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"pid", h.pid()}, {"detail", h.detail().to_string()}};
+          {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"writer_instances", h.writer_instances()}, {"pid", h.pid()}, {"detail", h.detail().to_string()}};
 }
 
 nlohmann::json to_json(const gnc::AttitudeState& s) {

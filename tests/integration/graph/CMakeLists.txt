@@ -30,12 +30,11 @@ foreach(case opm_kill_planner opm_kill_actuator)
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)
 endforeach()
-# Memory flat over a long run with a command every simulated 10 min (2 h and 24 h of sim time). Both carry the label
-# "soak", excluded from the default test preset (ctest -L soak): the 2-h one passed locally (thermal monitor RSS
-# +3.6 %) but failed in a fresh-Debian run (thermal monitor +11.5 % after the first hour) -- an open finding.
+# Memory flat over a long run with a command every simulated 10 min (2 h and 24 h of sim time). The 2-h one runs in
+# the suite (~85 s wall); the 24-h one carries the label "soak", excluded from the default test preset (ctest -L soak).
 add_test(NAME faults.soak_2h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_2h
                                      --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
-set_tests_properties(faults.soak_2h PROPERTIES LABELS soak TIMEOUT 900 PROCESSORS 2)
+set_tests_properties(faults.soak_2h PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
 add_test(NAME faults.soak_24h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_24h
                                       --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults.soak_24h PROPERTIES LABELS soak TIMEOUT 43200 PROCESSORS 2)

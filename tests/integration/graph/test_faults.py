@@ -234,6 +234,31 @@ def rss_kib(pid):
         return next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
 
 
+def steady_rss_kib(pid, samples=6, period_s=0.2):
+    """The least RSS over a second: the thermal monitor's once-a-second checkpoint holds ~4-6 MB of buffers for a
+    few tens of ms, which a single reading may catch; a leak raises the minimum, a transient does not."""
+    readings = []
+    for _ in range(samples):
+        readings.append(rss_kib(pid))
+        time.sleep(period_s)
+    return min(readings)
+
+
+def writer_instances(c):
+    """Keyed instances each service's writers hold (system/health's writer_instances), from 3 s of health."""
+    out = subprocess.run(c.ground_argv("echo", "system/health", "--duration-s", "3"), capture_output=True, text=True,
+                         env=c.env, timeout=30).stdout
+    latest = {}
+    for line in out.splitlines():
+        try:
+            h = json.loads(line)
+        except ValueError:
+            continue
+        if "writer_instances" in h:
+            latest[h["service"]] = h["writer_instances"]
+    return latest
+
+
 def soak(hours):
     """A command every simulated 10 min (maneuver, hold, maneuver then abort, in turn) for `hours` of simulated time
     at the full lockstep rate: every command ends as it should (COMPLETED / COMPLETED / ABORTED), and the resident
@@ -248,7 +273,7 @@ def soak(hours):
         while t < end_t:
             w.wait_sim_time(t, 600)
             if baseline is None and t >= 3600.0:
-                baseline = {n: rss_kib(pids[n]) for n in flight}
+                baseline = {n: steady_rss_kib(pids[n]) for n in flight}
                 g.log(f"RSS after the first simulated hour (KiB): {baseline}")
             kind = k % 3
             cmd = c.new_id(("man", "hold", "abt")[kind])
@@ -276,7 +301,14 @@ def soak(hours):
                     pending_abort = cmd
             k += 1
             t += 600.0
-        final = {n: rss_kib(pids[n]) for n in flight}
+        final = {n: steady_rss_kib(pids[n]) for n in flight}
+        instances = writer_instances(c)
+        g.log(f"writer instances at the end (keyed: ground/ack, thermal/alarm, system/health): {instances}")
+        # Bounds: acks of the newest 128 ended commands (+ those in progress), 256 acknowledged alarms + open ones,
+        # one health instance (profiles.xml's max_instances are above these).
+        for n in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner"):
+            g.check(n in instances, f"no system/health with writer_instances from {n}")
+            g.check(instances[n] <= 1 + 128 + 8 + 512, f"{n} holds {instances[n]} keyed writer instances")
         g.log(f"RSS at t={end_t:.0f} s (KiB): {final}; {k} commands: {outcomes.count('COMPLETED')} completed, "
               f"{outcomes.count('ABORTED')} aborted")
         for n in flight:

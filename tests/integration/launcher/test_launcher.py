@@ -256,9 +256,17 @@ def case_restart():
         run.wait_line(r"^\[launcher\] +oneshot exited \(code 3\); not restarting \(max_restarts 3 reached\)$")
         check(run.log("oneshot").count("oneshot up ") == 4, "oneshot should have run 4 times")
         check(alive(third), "alpha's third process died")
+
+        # a crash after a stable run (>= 10 s) is a new fault, not a crash loop: the backoff starts again at 0.5 s
+        third_up = run.wait_line(rf"^\[alpha\] +alpha up pid={third} ") and time.monotonic()
+        time.sleep(max(0.0, 10.5 - (time.monotonic() - third_up)))
+        os.kill(third, signal.SIGKILL)
+        run.wait_line(r"^\[launcher\] +alpha exited \(signal 9\); restarting in 0\.5 s \(restart 3\)$")
+        fourth = run.wait_for("a fourth alpha pid", lambda: run.pids().get("alpha") not in (None, first, second, third)
+                              and run.pids()["alpha"])
         run.signal(signal.SIGTERM)
         check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
-        box.assert_nothing_left(pids=[first, second, third, beta, grandchild])
+        box.assert_nothing_left(pids=[first, second, third, fourth, beta, grandchild])
 
 
 def case_sigterm():

@@ -20,7 +20,7 @@ void report_write_failure(const std::string& topic, std::uint64_t failures_so_fa
   std::cerr << "gnc-bus: WARNING write to " << topic << " failed (" << failures_so_far << " failed so far)" << std::endl;
 }
 
-Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id), insecure_(options.security.insecure) {
+Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id) {
   // Fast DDS misbehaves on high domain ids (ports collide with the ephemeral range): DESIGN notes.
   if (options.domain_id < 0 || options.domain_id > 200)
     throw BusError("domain id " + std::to_string(options.domain_id) + " out of range [0, 200]");
@@ -33,7 +33,6 @@ Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id), insecure_(o
   if (factory->get_participant_qos_from_profile("gnc_participant", qos) != ReturnCode::RETCODE_OK)
     throw BusError(path + ": no participant profile 'gnc_participant'");
   if (!options.participant_name.empty()) qos.name(options.participant_name);
-  apply_security(options.security, qos);
   // Participant id from the pid rather than the lowest free one: a service restarted after a SIGKILL would
   // otherwise get its dead predecessor's id, hence its shared-memory port number, while the other processes
   // still hold the dead port open -- samples to the restarted service vanish there. Ports of ids 1..100 stay
@@ -44,12 +43,7 @@ Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id), insecure_(o
     if (!participant_) qos.wire_protocol().participant_id = -1;
   }
   if (!participant_) participant_ = factory->create_participant(options.domain_id, qos);
-  if (!participant_)
-    throw BusError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
-                   (options.security.insecure ? std::string()
-                                              : " (DDS-Security refused identity '" + options.security.identity +
-                                                    "': its certificate, key or signed documents do not verify; "
-                                                    "re-run deploy/security/make-pki.sh)"));
+  if (!participant_) throw BusError("cannot create DDS participant on domain " + std::to_string(options.domain_id));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) {

@@ -24,7 +24,6 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastrtps/types/TypesBase.h>
 
-#include "bus/security.hpp"
 #include "bus/topics.hpp"
 
 namespace gnc::bus {
@@ -40,7 +39,6 @@ struct BusOptions {
   int domain_id = 0;
   std::string profiles_path;     // empty: $GNC_DDS_PROFILES or the repository's deploy/dds/profiles.xml
   std::string participant_name;  // shows in discovery tools
-  BusSecurity security;          // DDS-Security identity and transports (on unless security.insecure)
 };
 
 std::string default_profiles_path();
@@ -54,8 +52,6 @@ class Bus {
   Bus& operator=(const Bus&) = delete;
 
   int domain_id() const { return domain_id_; }
-  // True when this participant runs without DDS-Security (--insecure): said on every health sample.
-  bool insecure() const { return insecure_; }
   fdds::DomainParticipant* participant() { return participant_; }
   fdds::Publisher* publisher() { return publisher_; }
   fdds::Subscriber* subscriber() { return subscriber_; }
@@ -77,7 +73,6 @@ class Bus {
  private:
   static ReturnCode ReturnOk() { return ReturnCode::RETCODE_OK; }
   int domain_id_;
-  bool insecure_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

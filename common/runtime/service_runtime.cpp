@@ -21,9 +21,6 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
   topology_ = load_topology(options.topology_path).of(service_);
   declare(bus::kSystemHealth, false);
   health_ = std::make_unique<HealthReporter>(bus_, service_);
-  if (bus_.insecure())
-    log_.warn("INSECURE: running without DDS-Security (--insecure): any participant on the domain can read and "
-              "command this service");
   if (options.state_dir.empty()) {
     log_.warn("no --state-dir: state is not persisted, a restart starts from scratch");
     return;

@@ -12,9 +12,7 @@ namespace {
 constexpr int kPrivateDomain = 150;  // this test's own DDS domain (no other test uses it)
 
 TEST(AckPublisher, KeepsInProgressAndNewestEndedInstancesOnly) {
-  bus::BusSecurity insecure;
-  insecure.insecure = true;  // in-process, one participant: what is tested is the instance bookkeeping
-  bus::Bus bus({kPrivateDomain, "", "ack-instances-test", insecure});
+  bus::Bus bus({kPrivateDomain, "", "ack-instances-test"});
   AckPublisher acks(bus, "ack-instances-test");
   const std::size_t retention = AckPublisher::kFinishedRetention;
   const std::size_t ended = retention + 72;

@@ -12,6 +12,8 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libcli11-dev nlohmann-json3-dev
   # Ipopt's pkg-config links -llapack -lblas: their .so links live in the -dev packages
   liblapack-dev libblas-dev
+  # CRC-32 of checkpoint slots (zlib's table-sliced implementation)
+  zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the launcher, tests and docs generation

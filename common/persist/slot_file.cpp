@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -79,8 +80,7 @@ std::optional<nlohmann::json> SlotFile::load() {
   return best;
 }
 
-void SlotFile::save(const nlohmann::json& state) {
-  const std::string payload = state.dump();
+void SlotFile::save_text(std::string_view payload) {
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
   h.seq = seq_ + 1;
@@ -103,11 +103,11 @@ void SlotFile::save(const nlohmann::json& state) {
     capacity_ = capacity;
     next_slot_ = 0;
   }
-  std::string record(reinterpret_cast<const char*>(&h), sizeof h);
-  record += schema_;
-  record += payload;
-  const auto written = ::pwrite(fd_, record.data(), record.size(), static_cast<off_t>(next_slot_ * capacity_));
-  if (written != static_cast<ssize_t>(record.size())) throw io_error("cannot write", path_);
+  // One pwritev: no copy of the payload into a record buffer.
+  iovec parts[3] = {{&h, sizeof h}, {const_cast<char*>(schema_.data()), schema_.size()},
+                    {const_cast<char*>(payload.data()), payload.size()}};
+  const auto written = ::pwritev(fd_, parts, 3, static_cast<off_t>(next_slot_ * capacity_));
+  if (written != static_cast<ssize_t>(need)) throw io_error("cannot write", path_);
   seq_ = h.seq;
   next_slot_ = 1 - next_slot_;
   const auto now = Clock::now();

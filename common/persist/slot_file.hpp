@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -27,7 +28,10 @@ class SlotFile {
   SlotFile& operator=(const SlotFile&) = delete;
 
   // Throws std::runtime_error (with errno text) when the write fails; the other slot is intact then.
-  void save(const nlohmann::json& state);
+  void save(const nlohmann::json& state) { save_text(state.dump()); }
+  // The same for a state already dumped as JSON text (callers that assemble it from cached parts); load()
+  // parses it and refuses text that is not JSON.
+  void save_text(std::string_view json_text);
   // The newest valid state, or nothing (missing, or both slots invalid: last_reason() says why).
   std::optional<nlohmann::json> load();
   const std::string& last_reason() const { return last_reason_; }

@@ -32,8 +32,10 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
   if (auto doc = checkpoint_file_->load()) {
     try {
       seen_ = persist::CommandDedupe::from_json(doc->at("seen_commands"));
-      restored_ = doc->at("state");
-      last_state_ = *restored_;
+      if (const auto& state = doc->at("state"); !state.is_null()) {  // null: only command ids were saved yet
+        restored_ = state;
+        last_state_text_ = state.dump();
+      }
       log_.info("restoring from " + checkpoint_file_->path().string() + " (" + std::to_string(seen_.size()) + " command ids seen)");
     } catch (const std::exception& e) {
       log_.warn(std::string("checkpoint not restored: ") + e.what() + "; starting from scratch");
@@ -84,6 +86,7 @@ void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
     log_.info("duplicate command " + id + " ignored");
     return;
   }
+  seen_text_.clear();  // changed: dumped again by the next save
   ack(id, gnc::ACK_RECEIVED);
   command_handler_(c);
   save();  // the id is remembered with whatever the handler changed (it may have checkpointed already)
@@ -96,15 +99,26 @@ void ServiceRuntime::ack(const std::string& command_id, gnc::AckState state, con
     log_.warn(command_id + (state == gnc::ACK_REJECTED ? " rejected: " : " failed: ") + reason);
 }
 
-void ServiceRuntime::checkpoint(nlohmann::json service_state) {
-  last_state_ = std::move(service_state);
+void ServiceRuntime::checkpoint(const nlohmann::json& service_state) {
+  if (!checkpoint_file_) return;
+  last_state_text_ = service_state.dump();
   save();
 }
 
 void ServiceRuntime::save() {
   if (!checkpoint_file_) return;
   try {
-    checkpoint_file_->save({{"state", last_state_}, {"seen_commands", seen_.to_json()}});
+    // Assembled from cached texts: the seen ids (up to 10 000) change only with a new ground command, while some
+    // services save every tick.
+    if (seen_text_.empty()) seen_text_ = seen_.to_json().dump();
+    std::string doc;
+    doc.reserve(last_state_text_.size() + seen_text_.size() + 40);
+    doc += R"({"seen_commands":)";
+    doc += seen_text_;
+    doc += R"(,"state":)";
+    doc += last_state_text_.empty() ? std::string("null") : last_state_text_;
+    doc += '}';
+    checkpoint_file_->save_text(doc);
   } catch (const std::exception& e) {
     ++counters_.errors;
     if (counters_.errors % 100 == 1) log_.error(std::string("checkpoint not saved: ") + e.what());

@@ -118,7 +118,7 @@ class ServiceRuntime {
   bool restored() const { return restored_.has_value(); }
   // Saves `service_state` with the seen command ids (atomic: a crash leaves the previous checkpoint). A service
   // calls it whenever what it must not lose changed; no-op without --state-dir.
-  void checkpoint(nlohmann::json service_state);
+  void checkpoint(const nlohmann::json& service_state);
 
   // Hands work to the logic thread (bounded; refused work is counted and reported).
   bool post(std::function<void()> work);
@@ -159,7 +159,8 @@ class ServiceRuntime {
 
   std::unique_ptr<persist::SlotFile> checkpoint_file_;
   std::optional<nlohmann::json> restored_;
-  nlohmann::json last_state_;
+  std::string last_state_text_;  // dumped JSON of the service state last checkpointed
+  std::string seen_text_;        // dumped JSON of seen_, empty when it changed since
   std::vector<std::function<std::uint64_t()>> deadline_sources_;
   std::vector<std::function<void()>> liveliness_assertions_;
   std::vector<std::function<std::size_t()>> instance_sources_;

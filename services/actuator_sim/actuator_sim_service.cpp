@@ -14,7 +14,7 @@ namespace {
 // Ticks received ahead of the one the sim can step to (it waits for a command): more means the clock master is
 // not waiting for us, and the oldest are dropped (counted as errors).
 constexpr std::size_t kMaxPendingTicks = 1000;
-constexpr std::size_t kRememberedCommandIds = 64;
+constexpr std::size_t kRememberedCommandIds = 64;  // id changes
 
 }  // namespace
 
@@ -43,6 +43,15 @@ bool ActuatorSimService::planner_present() const {
   return planner_alive_ > 0 || (planner_alive_ < 0 && command_reader_ && command_reader_->matched() > 0);
 }
 
+void ActuatorSimService::remember_command_id(double t_s, const std::string& id) {
+  // Only where the id changes: a maneuver streams one id for thousands of ticks, and this map is checkpointed
+  // every tick. The id of a command at t is the entry at or before t.
+  const auto after = command_ids_.upper_bound(t_s);
+  if (after != command_ids_.begin() && std::prev(after)->second == id) return;
+  command_ids_[t_s] = id;
+  while (command_ids_.size() > kRememberedCommandIds) command_ids_.erase(command_ids_.begin());
+}
+
 void ActuatorSimService::on_command(const gnc::AttitudeCommand& c) {
   ++rt_.counters().samples_in;
   const std::uint64_t tick = c.header().stamp().tick();
@@ -57,8 +66,7 @@ void ActuatorSimService::on_command(const gnc::AttitudeCommand& c) {
   const auto verdict = core_->submit(cmd);
   if (verdict.accepted) {
     ++rt_.counters().commands_accepted;
-    command_ids_[cmd.t_s] = c.command_id().to_string();
-    while (command_ids_.size() > kRememberedCommandIds) command_ids_.erase(command_ids_.begin());
+    remember_command_id(cmd.t_s, c.command_id().to_string());
   } else if (!last_ephemeris_ || tick > last_ephemeris_->header().stamp().tick()) {
     // A command older than the accepted ones is the history a restarted reader receives again: not an error.
     ++rt_.counters().commands_rejected;
@@ -168,8 +176,8 @@ void ActuatorSimService::advance() {
     try {
       const auto result = core_->step(snap_prev, spacecraft::orbit_sampler(*model_), std::nullopt, dt);
       if (const auto& active = core_->state().active_command) {
-        const auto id = command_ids_.find(active->t_s);
-        if (id != command_ids_.end()) active_command_id_ = id->second;
+        const auto after = command_ids_.upper_bound(active->t_s);
+        if (after != command_ids_.begin()) active_command_id_ = std::prev(after)->second;
       }
       rt_.set_sim_time(result.t_s);
       last_ephemeris_ = e;

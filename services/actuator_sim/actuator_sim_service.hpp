@@ -34,6 +34,7 @@ class ActuatorSimService {
  private:
   void on_ephemeris(const gnc::EphemerisState& e);
   void on_command(const gnc::AttitudeCommand& c);
+  void remember_command_id(double t_s, const std::string& id);
   void on_planner_liveliness(const bus::LivelinessChange& c);
   void advance();  // processes pending ephemeris ticks whose command dependency is met
   void start_at(const gnc::EphemerisState& e);
@@ -60,7 +61,7 @@ class ActuatorSimService {
   bool planner_streaming_ = true;
   int planner_alive_ = -1;  // alive writers of attitude/command; -1: no liveliness report yet
   bool planner_present() const;
-  std::map<double, std::string> command_ids_;                // command time → ground command id (last 64)
+  std::map<double, std::string> command_ids_;                // command time where the ground command id changes → that id (last 64 changes)
   std::string active_command_id_;
   std::chrono::steady_clock::time_point waiting_since_{};
   bool waiting_ = false;

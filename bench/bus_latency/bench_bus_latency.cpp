@@ -40,6 +40,7 @@
 
 #include "bus/bus.hpp"
 #include "runtime/event_queue.hpp"
+#include "runtime/service_options.hpp"
 #include "runtime/shutdown.hpp"
 #include "gnc_attitude.h"
 #include "gnc_attitudePubSubTypes.h"
@@ -71,7 +72,14 @@ struct Options {
   double reply_timeout_s = 1.0;
   bool json = false;
   bool quiet = false;
+  bus::BusSecurity security;  // identities bench-ping / bench-pong (bench/bus_latency/identities.json) unless --insecure
 };
+
+bus::BusSecurity as_identity(const Options& o, const char* identity) {
+  bus::BusSecurity s = o.security;
+  s.identity = identity;
+  return s;
+}
 
 gnc::Header make_header(const char* source, std::uint64_t seq) {
   gnc::Header h;
@@ -197,7 +205,7 @@ template <typename T>
 int run_pong(const Options& o) {
   using S = Sample<T>;
   const std::string profile = profile_of(o, S::kProfile);
-  bus::Bus bus({o.domain, o.profiles, "bench-bus-latency-pong"});
+  bus::Bus bus({o.domain, o.profiles, "bench-bus-latency-pong", as_identity(o, "bench-pong")});
   bus::Writer<T, typename S::PubSubType> writer(bus, {o.pong_topic, profile});
   runtime::EventQueue events;
   bool end = false;
@@ -242,7 +250,7 @@ template <typename T>
 int run_ping(const Options& o, std::vector<RateResult>& results, std::size_t& cdr_bytes) {
   using S = Sample<T>;
   const std::string profile = profile_of(o, S::kProfile);
-  bus::Bus bus({o.domain, o.profiles, "bench-bus-latency-ping"});
+  bus::Bus bus({o.domain, o.profiles, "bench-bus-latency-ping", as_identity(o, "bench-ping")});
   bus::Writer<T, typename S::PubSubType> writer(bus, {o.ping_topic, profile});
   std::mutex mutex;
   std::condition_variable cv;
@@ -478,6 +486,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"command", "state"}))->capture_default_str();
   app.add_option("--handoff", o.handoff, "direct: reply/timestamp in the DDS callback; queue: through runtime::EventQueue like the services")
       ->check(CLI::IsMember({"direct", "queue"}))->capture_default_str();
+  runtime::add_security_options(app, o.security);
   app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles (default: $GNC_DDS_PROFILES or deploy/dds/profiles.xml)");
   app.add_option("--profile", o.profile, "QoS profile pair w.<name>/r.<name> for both topics (default: attitude_command or attitude_state)");
   app.add_option("--ping-topic", o.ping_topic, "Topic ping -> pong")->capture_default_str();

@@ -219,6 +219,9 @@ def run_once(opts, variant, domain):
            "--set", f"ephemeris.rate-hz={opts.rate_hz:g}"]
     if wait_for is not None:
         cmd += ["--set", f"ephemeris.wait-for={wait_for}"]
+    if opts.insecure:
+        cmd.append("--insecure")
+    ground_security = ["--insecure"] if opts.insecure else []
     for s in opts.set:
         cmd += ["--set", s]
     env = dict(os.environ)
@@ -256,12 +259,13 @@ def run_once(opts, variant, domain):
         if opts.watch:
             # Liveliness watcher: under heavy CPU load a service can miss its 1-s liveliness lease; the clock then
             # stops waiting for it (and lockstep is no longer complete), so such a run is flagged.
-            wcmd = [os.path.join(opts.bin_dir, "gnc-ground"), "--domain", str(domain), "--json", "watch", "--alarms"]
+            wcmd = [os.path.join(opts.bin_dir, "gnc-ground"), "--domain", str(domain), *ground_security, "--json",
+                    "watch", "--alarms"]
             watcher = subprocess.Popen(wcmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                                        env=env, start_new_session=True, preexec_fn=nice)
             wlines = Lines(watcher.stdout, open(os.path.join(workdir, "watch.out"), "w"))
             wlines.start()
-        gcmd = [os.path.join(opts.bin_dir, "gnc-ground"), "--domain", str(domain), "--json", "--timeout-s",
+        gcmd = [os.path.join(opts.bin_dir, "gnc-ground"), "--domain", str(domain), *ground_security, "--json", "--timeout-s",
                 f"{opts.timeout_s:g}", "maneuver", "--to", opts.to, "--algorithm", "eigenaxis", "--duration-min",
                 f"{opts.duration_min:g}", "--start", "now", "--wait"]
         # gnc-ground sends once, 200 ms after its first match; ground/command is volatile, so on a loaded machine
@@ -388,6 +392,8 @@ def main(argv=None):
     p.add_argument("--duration-min", type=float, default=93.0)
     p.add_argument("--to", default="-XVV")
     p.add_argument("--dds-profiles", help="Fast DDS XML profiles for every service and the ground (GNC_DDS_PROFILES)")
+    p.add_argument("--insecure", action="store_true", help="run the graph and the ground without DDS-Security "
+                   "(gnc-launch --insecure; for the secured vs insecure comparison, and for builds older than it)")
     p.add_argument("--set", action="append", default=[], metavar="SERVICE.ARG=VALUE", help="passed to gnc-launch")
     p.add_argument("--up-timeout-s", type=float, default=60.0)
     p.add_argument("--ack-timeout-s", type=float, default=15.0, help="resend the maneuver when the planner has not "

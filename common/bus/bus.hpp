@@ -13,6 +13,8 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -24,6 +26,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastrtps/types/TypesBase.h>
 
+#include "bus/peer_authentication.hpp"
+#include "bus/security.hpp"
 #include "bus/topics.hpp"
 
 namespace gnc::bus {
@@ -39,6 +43,7 @@ struct BusOptions {
   int domain_id = 0;
   std::string profiles_path;     // empty: $GNC_DDS_PROFILES or the repository's deploy/dds/profiles.xml
   std::string participant_name;  // shows in discovery tools
+  BusSecurity security;          // DDS-Security identity and transports (on unless security.insecure)
 };
 
 std::string default_profiles_path();
@@ -52,6 +57,10 @@ class Bus {
   Bus& operator=(const Bus&) = delete;
 
   int domain_id() const { return domain_id_; }
+  // True when this participant runs without DDS-Security (--insecure): said on every health sample.
+  bool insecure() const { return insecure_; }
+  // Secured only (nullptr with --insecure): which discovered peers have authenticated with this participant.
+  const PeerAuthentication* peer_authentication() const { return peer_authentication_.get(); }
   fdds::DomainParticipant* participant() { return participant_; }
   fdds::Publisher* publisher() { return publisher_; }
   fdds::Subscriber* subscriber() { return subscriber_; }
@@ -72,7 +81,11 @@ class Bus {
 
  private:
   static ReturnCode ReturnOk() { return ReturnCode::RETCODE_OK; }
+  fdds::DomainParticipant* create(fdds::DomainParticipantFactory* factory, int domain_id, const fdds::DomainParticipantQos& qos);
+
   int domain_id_;
+  bool insecure_;
+  std::unique_ptr<PeerAuthentication> peer_authentication_;  // outlives participant_ (deleted in ~Bus)
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -6,7 +6,8 @@
 
 namespace gnc::runtime {
 
-HealthReporter::HealthReporter(bus::Bus& bus, std::string service) : writer_(bus, bus::kSystemHealth), service_(std::move(service)) {}
+HealthReporter::HealthReporter(bus::Bus& bus, std::string service)
+    : writer_(bus, bus::kSystemHealth), service_(std::move(service)), insecure_(bus.insecure()) {}
 
 void HealthReporter::update(const std::string& state, double last_tick_t_s, const HealthCounters& c,
                             const std::string& detail, bool force) {
@@ -30,7 +31,8 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.duplicates_ignored(c.duplicates_ignored);
   h.writer_instances(static_cast<std::uint32_t>(c.writer_instances));
   h.restored(c.restored);
-  h.detail(detail.substr(0, 160));
+  // An unauthenticated bus is said on every sample, first, where no operator can miss it.
+  h.detail((insecure_ ? "INSECURE bus (no DDS-Security): " + detail : detail).substr(0, 160));
   writer_.write(h);
 }
 

@@ -36,6 +36,7 @@ class HealthReporter {
  private:
   bus::Writer<gnc::ServiceHealth, gnc::ServiceHealthPubSubType> writer_;
   std::string service_;
+  bool insecure_;
   std::uint64_t seq_ = 0;
   std::chrono::steady_clock::time_point last_{};
 };

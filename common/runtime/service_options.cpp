@@ -18,6 +18,19 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--topology", o.topology_path, "Topology file: who reads and writes what (default: $GNC_TOPOLOGY or deploy/graph/topology.json)");
   app.add_option("--event-queue", o.event_queue_capacity, "Capacity of the logic thread's event queue (work beyond it is dropped and counted)")
       ->check(CLI::Range(16, 1 << 20))->capture_default_str();
+  add_security_options(app, o.security);
+}
+
+void add_security_options(CLI::App& app, bus::BusSecurity& s) {
+  app.add_option("--pki-dir", s.pki_dir,
+                 "DDS-Security PKI made by deploy/security/make-pki.sh (default: $GNC_PKI_DIR, else "
+                 "~/.local/state/iss-gnc/pki)");
+  app.add_flag("--insecure", s.insecure,
+               "Run WITHOUT DDS-Security (no authentication, access control or encryption; docs/security.md): for "
+               "interop experiments only, said on every health sample");
+  app.add_option("--udp-interface", s.udp_interface,
+                 "Also reach other hosts over UDP on the interface with this IPv4 address (default: loopback only; "
+                 "shared memory is always on)");
 }
 
 bool parse_service_args(CLI::App& app, int argc, char** argv, int& exit_code) {
@@ -44,10 +57,14 @@ int service_main(CLI::App& app, int argc, char** argv, const std::string& servic
     const auto config = config::load_config(options.config_path);
     install_shutdown_handlers();
     install_fault_injection();
-    bus::Bus bus({options.domain_id, options.profiles_path, service});
+    options.security.identity = service;
+    bus::Bus bus({options.domain_id, options.profiles_path, service, options.security});
     return run(bus, config);
   } catch (const config::ConfigError& e) {
     std::cerr << service << ": configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const bus::SecurityConfigError& e) {
+    std::cerr << service << ": security configuration error: " << e.what() << '\n';
     return 2;
   } catch (const TopologyError& e) {
     std::cerr << service << ": topology error: " << e.what() << '\n';

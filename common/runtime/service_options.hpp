@@ -1,5 +1,6 @@
 #pragma once
-// Options every service takes (--domain, --config, --dds-profiles, --state-dir, --topology) and the common
+// Options every service takes (--domain, --config, --dds-profiles, --state-dir, --topology, --pki-dir, --insecure,
+// --udp-interface) and the common
 // main(): parse, load the configuration, create the participant, run; exit codes 0 (stopped), 1 (runtime
 // failure: the launcher restarts it), 2 (bad option or configuration: the launcher does not).
 #include <functional>
@@ -25,9 +26,12 @@ struct ServiceOptions {
   std::string state_dir;        // checkpoints; empty: nothing persists across a restart
   std::string topology_path;    // empty: default_topology_path()
   std::size_t event_queue_capacity = 8192;
+  bus::BusSecurity security;    // identity: the service's name
 };
 
 void add_service_options(CLI::App& app, ServiceOptions& options);
+// --pki-dir, --insecure, --udp-interface (also used by gnc-ground and the benchmarks).
+void add_security_options(CLI::App& app, bus::BusSecurity& security);
 
 // Parses argv; on --help prints and returns 0 in `exit_code`; on a bad option prints one line and sets 2.
 // Returns true when the service should run.

@@ -13,6 +13,8 @@ namespace {
 constexpr int kCheckpointVersion = 1;
 // The logic loop proves it is alive this often; the liveliness lease (deploy/dds/profiles.xml) is 1 s.
 constexpr auto kAssertPeriod = std::chrono::milliseconds(100);
+// A handshake normally completes in well under a second here; a peer still pending after this long is stalled.
+constexpr double kAuthenticationStallS = 10.0;
 
 }  // namespace
 
@@ -21,6 +23,9 @@ ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const Service
   topology_ = load_topology(options.topology_path).of(service_);
   declare(bus::kSystemHealth, false);
   health_ = std::make_unique<HealthReporter>(bus_, service_);
+  if (bus_.insecure())
+    log_.warn("INSECURE: running without DDS-Security (--insecure): any participant on the domain can read and "
+              "command this service");
   if (options.state_dir.empty()) {
     log_.warn("no --state-dir: state is not persisted, a restart starts from scratch");
     return;
@@ -125,6 +130,21 @@ void ServiceRuntime::save() {
   }
 }
 
+std::string ServiceRuntime::authentication_note() {
+  const auto* auth = bus_.peer_authentication();
+  if (!auth) return "";
+  std::string note;
+  for (const auto& peer : auth->pending(kAuthenticationStallS)) {
+    const std::string name = peer.name.empty() ? std::string("(unnamed)") : peer.name;
+    if (stalled_peers_warned_.insert(name).second)
+      log_.warn("DDS-Security: authentication with " + name + " not finished after " +
+                std::to_string(static_cast<int>(peer.waiting_s)) + " s: no endpoint of it can match ours");
+    note += (note.empty() ? "AUTHENTICATION PENDING with " : ", ") + name + " (" +
+            std::to_string(static_cast<int>(peer.waiting_s)) + " s)";
+  }
+  return note.empty() ? note : note + "; ";
+}
+
 int ServiceRuntime::run(const Loop& loop) {
   verify_endpoints();
   while (!shutdown_requested()) {
@@ -150,7 +170,12 @@ int ServiceRuntime::run(const Loop& loop) {
     std::uint64_t instances = health_->instances() + (acks_ ? acks_->instances() : 0);
     for (const auto& source : instance_sources_) instances += source();
     counters_.writer_instances = instances;
-    health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_, loop.detail ? loop.detail() : "");
+    if (now - last_auth_check_ >= std::chrono::seconds(1)) {
+      last_auth_check_ = now;
+      authentication_note_ = authentication_note();
+    }
+    health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_,
+                    authentication_note_ + (loop.detail ? loop.detail() : ""));
   }
   log_.info("shutting down");
   return 0;

@@ -139,6 +139,7 @@ class ServiceRuntime {
   void verify_endpoints() const;
   void on_ground_command(const gnc::GroundCommand& c);
   void save();
+  std::string authentication_note();  // health detail prefix naming peers whose authentication stalled
 
   bus::Bus& bus_;
   std::string service_;
@@ -166,6 +167,9 @@ class ServiceRuntime {
   std::vector<std::function<std::size_t()>> instance_sources_;
   std::uint64_t dropped_reported_ = 0;
   std::chrono::steady_clock::time_point last_assert_{};
+  std::chrono::steady_clock::time_point last_auth_check_{};
+  std::string authentication_note_;
+  std::set<std::string> stalled_peers_warned_;
 };
 
 }  // namespace gnc::runtime

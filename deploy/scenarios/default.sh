@@ -25,7 +25,7 @@ RUN=$(date +%H%M%S)                       # command ids are unique per run (dupl
 M1=eigenaxis-$RUN
 M2=frozen-sun-$RUN
 
-ground() { "$BIN/gnc-ground" --domain "$GNC_DOMAIN" "$@"; }
+ground() { "$BIN/gnc-ground" --domain "$GNC_DOMAIN" ${GNC_INSECURE:+--insecure} "$@"; }
 events() { python3 "$HERE/scenario_events.py" "$@"; }
 step() { printf '\n==== %s\n' "$*"; }
 note() { printf '     %s\n' "$*"; }
@@ -58,9 +58,9 @@ trap stop_watches EXIT
 
 step "iss-gnc default scenario on DDS domain $GNC_DOMAIN (lockstep time, beta = 0)"
 note "live monitor below: [t= sim s] ACK / PLAN / ALARM / ATT / THERM lines; [wall] service liveliness"
-"$BIN/gnc-ground" --domain "$GNC_DOMAIN" watch --every-s 300 &
+"$BIN/gnc-ground" --domain "$GNC_DOMAIN" ${GNC_INSECURE:+--insecure} watch --every-s 300 &
 WATCHES="$WATCHES $!"
-"$BIN/gnc-ground" --domain "$GNC_DOMAIN" --json watch --every-s 10 >"$EVENTS" 2>/dev/null &
+"$BIN/gnc-ground" --domain "$GNC_DOMAIN" ${GNC_INSECURE:+--insecure} --json watch --every-s 10 >"$EVENTS" 2>/dev/null &
 WATCHES="$WATCHES $!"
 n=0
 until grep -q '"event":"attitude"' "$EVENTS" 2>/dev/null; do

@@ -3,7 +3,7 @@
 # certificate and signed document that is still good and changes nothing else (no file is rewritten).
 #
 #   deploy/security/make-pki.sh [DIR]      DIR: first argument, else $GNC_PKI_DIR, else $XDG_STATE_HOME/iss-gnc/pki,
-#                                          else ~/.local/state/iss-gnc/pki
+#                                          else ~/.local/state/iss-gnc/pki (common/bus/security.cpp looks there too)
 #
 # Environment: GNC_TOPOLOGY (default deploy/graph/topology.json), GNC_PKI_EXTRA (a JSON file of test-only identities
 # and topics, see make_permissions.py; for test PKIs in their own directory only), GNC_PKI_CA_DAYS (3650), GNC_PKI_CERT_DAYS (365),

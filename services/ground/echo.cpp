@@ -19,7 +19,7 @@ namespace {
 
 template <typename T, typename PubSub>
 int run(const EchoOptions& o, const bus::TopicSpec& spec) {
-  bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo"});
+  bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo", o.security});
   runtime::EventQueue events;
   long seen = 0;
   bus::Reader<T, PubSub> reader(bus, spec, [&](const T& sample, const auto&) {
@@ -54,7 +54,7 @@ int echo_topic(const EchoOptions& o) {
   if (t == bus::kGroundAck.name) return run<gnc::CommandAck, gnc::CommandAckPubSubType>(o, bus::kGroundAck);
   if (t == bus::kSystemHealth.name) return run<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>(o, bus::kSystemHealth);
   if (t == bus::kPlanManeuver.name) {
-    bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo"});
+    bus::Bus bus({o.domain, o.profiles, "gnc-ground-echo", o.security});
     runtime::EventQueue events;
     long seen = 0;
     bus::Reader<gnc::ManeuverPlan, gnc::ManeuverPlanPubSubType> reader(bus, bus::kPlanManeuver, [&](const gnc::ManeuverPlan& p, const auto&) {

@@ -2,11 +2,14 @@
 // `gnc-ground echo TOPIC`: print any topic's samples as they arrive (one line or one JSON object each).
 #include <string>
 
+#include "bus/security.hpp"
+
 namespace gnc::ground {
 
 struct EchoOptions {
   int domain = 0;
   std::string profiles;
+  bus::BusSecurity security;
   bool json = false;
   std::string topic;
   long count = 0;          // stop after this many samples (0: no limit)

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <sstream>
+#include <stdexcept>
 
 #include "bus/convert.hpp"
 
@@ -15,8 +16,9 @@ std::string GroundClient::new_command_id(const std::string& prefix) {
   return prefix + "-" + std::to_string(::getpid()) + "-" + std::to_string(ms % 100000000) + "-" + std::to_string(++counter);
 }
 
-GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handlers_(std::move(handlers)) {
-  command_writer_ = std::make_unique<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(bus_, bus::kGroundCommand);
+GroundClient::GroundClient(bus::Bus& bus, Handlers handlers, bool commands) : bus_(bus), handlers_(std::move(handlers)) {
+  if (commands)
+    command_writer_ = std::make_unique<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(bus_, bus::kGroundCommand);
   if (handlers_.ack)
     ack_reader_ = std::make_unique<bus::Reader<gnc::CommandAck, gnc::CommandAckPubSubType>>(
         bus_, bus::kGroundAck, [this](const gnc::CommandAck& a, const auto&) { events_.post([this, a] { handlers_.ack(a); }); });
@@ -56,6 +58,7 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers) : bus_(bus), handle
 }
 
 bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout) {
+  if (!command_writer_) throw std::logic_error("GroundClient: created without the ground/command writer");
   if (!command_writer_->wait_for_readers(1, match_timeout)) return false;
   // Several services read ground/command (planner, ephemeris, thermal monitor) and discovery is not instant:
   // a volatile command written when only the first of them has matched is lost for the others. Wait until the

@@ -31,7 +31,8 @@ struct Handlers {
 
 class GroundClient {
  public:
-  GroundClient(bus::Bus& bus, Handlers handlers);
+  // `commands`: create the ground/command writer (only the ground-operator identity may; a viewer may not).
+  GroundClient(bus::Bus& bus, Handlers handlers, bool commands = false);
   // Publishes once a reader is matched (waits up to `match_timeout`); false when nobody listens.
   bool send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout);
   // Runs queued callbacks for up to `timeout`.

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bus/bus.hpp"
+#include "runtime/service_options.hpp"
 #include "runtime/shutdown.hpp"
 #include "echo.hpp"
 #include "format.hpp"
@@ -27,7 +28,15 @@ struct Common {
   bool json = false;
   double timeout_s = 300.0;
   std::string profiles;
+  bus::BusSecurity security;  // identity empty: ground-operator to command, viewer to watch
 };
+
+// Commands go out as ground-operator (the identity permitted to publish ground/command); watching needs only viewer.
+bus::BusSecurity security_as(const Common& c, const std::string& default_identity) {
+  bus::BusSecurity s = c.security;
+  if (s.identity.empty()) s.identity = default_identity;
+  return s;
+}
 
 void print(const Common& c, const nlohmann::json& j, const std::string& text) {
   std::cout << (c.json ? j.dump() : text) << std::endl;
@@ -35,7 +44,7 @@ void print(const Common& c, const nlohmann::json& j, const std::string& text) {
 
 // Sends one command and follows its acks until the first decision (or a terminal state with --wait).
 int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
-  bus::Bus bus({c.domain, c.profiles, "gnc-ground"});
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground", security_as(c, "ground-operator")});
   const std::string id = cmd.command_id().to_string();
   std::optional<int> result;
   std::set<std::string> seen;
@@ -56,7 +65,7 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
       result = 0;
     }
   };
-  ground::GroundClient client(bus, h);
+  ground::GroundClient client(bus, h, true);
   if (!client.send(cmd, std::chrono::seconds(10))) {
     std::cerr << "gnc-ground: no service is listening on ground/command (domain " << c.domain << ")\n";
     return 3;
@@ -96,7 +105,7 @@ struct WatchOptions {
 };
 
 int run_watch(const Common& c, const WatchOptions& w) {
-  bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch"});
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch", security_as(c, "viewer")});
   const bool all = !w.alarms && !w.status && !w.attitude && !w.health && !w.liveliness;
   double next_status_t = -1e300, next_att_t = -1e300;
   std::map<std::string, std::string> last_alarm_state;
@@ -168,7 +177,7 @@ int run_watch(const Common& c, const WatchOptions& w) {
 }
 
 int run_listing(const Common& c, bool plans, double listen_s) {
-  bus::Bus bus({c.domain, c.profiles, "gnc-ground-list"});
+  bus::Bus bus({c.domain, c.profiles, "gnc-ground-list", security_as(c, "viewer")});
   std::map<std::string, gnc::SsvAlarm> alarms;
   std::map<std::string, gnc::ManeuverPlan> plan_list;
   ground::Handlers h;
@@ -197,6 +206,9 @@ int main(int argc, char** argv) {
   app.add_flag("--json", c.json, "One JSON object per line");
   app.add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
   app.add_option("--dds-profiles", c.profiles, "Fast DDS XML profiles");
+  app.add_option("--identity", c.security.identity,
+                 "DDS-Security identity in the PKI (default: ground-operator to command, viewer to watch and list)");
+  runtime::add_security_options(app, c.security);
   // Accept the common options after the subcommand name as well.
   const auto add_common = [&](CLI::App* sub) {
     sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200));
@@ -315,6 +327,7 @@ int main(int argc, char** argv) {
     if (*echo) {
       echo_options.domain = c.domain;
       echo_options.profiles = c.profiles;
+      echo_options.security = security_as(c, "viewer");
       echo_options.json = c.json;
       return ground::echo_topic(echo_options);
     }
@@ -322,6 +335,7 @@ int main(int argc, char** argv) {
     if (*rendezvous) {
       rendezvous_options.domain = c.domain;
       rendezvous_options.profiles = c.profiles;
+      rendezvous_options.security = security_as(c, "ground-operator");
       rendezvous_options.json = c.json;
       rendezvous_options.timeout_s = c.timeout_s;
       return ground::run_rendezvous(rendezvous_options);

@@ -138,7 +138,7 @@ int run_rendezvous(const RendezvousOptions& o) {
     return 2;
   }
 
-  bus::Bus bus({o.domain, o.profiles, "gnc-ground"});
+  bus::Bus bus({o.domain, o.profiles, "gnc-ground", o.security});
   std::mutex mutex;
   std::optional<gnc::RendezvousStrategy> result;
   bus::Reader<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType> reader(

@@ -4,6 +4,8 @@
 // Exit codes: 0 OK, 1 REJECTED/FAILED, 2 bad usage or unreadable file, 3 timeout or no planner.
 #include <string>
 
+#include "bus/security.hpp"
+
 namespace CLI {
 class App;
 }
@@ -13,6 +15,7 @@ namespace gnc::ground {
 struct RendezvousOptions {
   int domain = 0;
   std::string profiles;
+  bus::BusSecurity security;
   bool json = false;
   double timeout_s = 300.0;
   std::string case_path;

@@ -168,6 +168,7 @@ class Case:
         self.children = []         # gnc-ground Popen objects
         self.seq = 0
         self.orbit = Orbit(self.repo)
+        self.ground_security = []  # e.g. ["--insecure"] for a graph started with gnc-launch --insecure
 
     # --- launcher ---
     def graph_with_planner_args(self, *args):
@@ -321,7 +322,8 @@ class Case:
 
     # --- ground ---
     def ground_argv(self, *args, timeout_s=60):
-        return [self.ground_exe, "--domain", str(self.domain), "--json", "--timeout-s", str(timeout_s), *args]
+        return [self.ground_exe, "--domain", str(self.domain), *self.ground_security, "--json", "--timeout-s",
+                str(timeout_s), *args]
 
     def watch(self):
         w = Watch(self)

@@ -8,7 +8,7 @@ its reads and writes; ground-operator = gnc-ground; viewer reads all, writes not
 command and clock topics); idempotence (a second run changes no file, no mode, no mtime and prints nothing); a
 topology change re-signs exactly the documents that change; removed/added participants; renewal and a new CA;
 test-only identities and topics ($GNC_PKI_EXTRA); the default directory ($GNC_PKI_DIR, then
-$XDG_STATE_HOME/iss-gnc/pki, then ~/.local/state/iss-gnc/pki).
+$XDG_STATE_HOME/iss-gnc/pki, then ~/.local/state/iss-gnc/pki, as common/bus/security.cpp).
 
   python3 tests/integration/security/test_pki.py [--repo DIR]     exit 0 = all passed
 """

@@ -12,7 +12,9 @@ namespace {
 constexpr int kPrivateDomain = 150;  // this test's own DDS domain (no other test uses it)
 
 TEST(AckPublisher, KeepsInProgressAndNewestEndedInstancesOnly) {
-  bus::Bus bus({kPrivateDomain, "", "ack-instances-test"});
+  bus::BusSecurity insecure;
+  insecure.insecure = true;  // in-process, one participant: what is tested is the instance bookkeeping
+  bus::Bus bus({kPrivateDomain, "", "ack-instances-test", insecure});
   AckPublisher acks(bus, "ack-instances-test");
   const std::size_t retention = AckPublisher::kFinishedRetention;
   const std::size_t ended = retention + 72;

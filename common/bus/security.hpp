@@ -1,0 +1,32 @@
+#pragma once
+// DDS-Security of a participant (docs/security.md): which identity it authenticates as, where the project PKI is
+// (deploy/security/make-pki.sh makes it), and the transports it may use. Security is on unless `insecure`.
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace gnc::bus {
+
+// A participant that cannot be secured as asked (no PKI, unknown identity): a configuration error, not a crash.
+struct SecurityConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct BusSecurity {
+  std::string identity;  // a certificate in the PKI: a service's name, ground-operator or viewer
+  std::string pki_dir;   // empty: $GNC_PKI_DIR, else $XDG_STATE_HOME/iss-gnc/pki, else ~/.local/state/iss-gnc/pki
+  bool insecure = false; // no authentication, no access control, no encryption: for interop experiments only
+  // Transports: shared memory plus UDPv4 on loopback only, unless this names an interface address to open
+  // (multi-host use; docs/security.md).
+  std::string udp_interface;
+};
+
+std::string default_pki_dir();
+
+// Adds the security plugins' properties (PKI-DH authentication, Access-Permissions with the PKI's signed
+// governance and the identity's signed permissions, AES-GCM-GMAC crypto) and the transport policy to `qos`.
+// Throws SecurityConfigError naming the missing file or identity.
+void apply_security(const BusSecurity& security, eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+}  // namespace gnc::bus

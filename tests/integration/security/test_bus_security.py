@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""The authenticated bus on the real service graph: only the project's identities take part, and each only as its
+permissions (generated from deploy/graph/topology.json) allow.
+
+The graph runs secured (the launcher's default) holding +XVV in lockstep. Then, from separate processes:
+- unauthenticated participants (`--insecure`, i.e. no credentials at all): a ground command gets no ack and
+  gnc-ground finds no service listening; a reader of attitude/state receives nothing; writers of attitude/command
+  and attitude/state (bench_bus_latency as a rogue) match no reader;
+- a participant whose identity and permissions come from another CA (a second PKI made by the same script, same
+  subject names): the same -- authentication fails;
+- the `viewer` identity: may read (receives attitude/state) but its ground/command writer is refused by the access
+  control plugin, so it cannot command;
+- the vehicle is unaffected throughout (tracking error within 0.5 deg, the hold command of the operator still
+  COMPLETES afterwards, and no command of a rogue ever appears in the acks).
+
+restarts: authentication survives the bad day: the secured graph started from scratch twice and, each time, every
+flight service SIGKILLed in turn; after each restart (a new participant that must authenticate with every peer
+again, while they still hold the dead one) the lockstep clock -- which holds while a required peer is LOST --
+advances 60 s of sim time within 30 s wall (ephemeris, actuator, thermal monitor and planner all exchange ticks
+and commands with the newcomer), and the new process's health reaches the viewer with its ticks counting. The
+first sim second after each start is timed: discovery plus authentication of the whole graph.
+
+insecure: `gnc-launch --insecure` runs the whole graph (services and the liveliness monitor) without DDS-Security:
+it flies, every service says "INSECURE bus" in its health, and a secured viewer cannot see it (the two worlds do
+not mix).
+
+Usage: test_bus_security.py CASE --bin-dir DIR --repo DIR     (cases: see CASES)
+Runs on the harness of tests/integration/graph/test_graph.py (private domain, cleanup of processes and /dev/shm).
+"""
+import json
+import os
+import signal
+import time
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "graph"))
+import test_graph as g  # noqa: E402
+
+g.DOMAINS.update({"outsiders": 87, "restarts": 88, "insecure": 89})
+FLIGHT_SERVICES = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
+WATCHDOG_S = 280
+
+
+def run(c, argv, timeout_s=60):
+    p = subprocess.run(argv, capture_output=True, text=True, env=c.env, timeout=timeout_s)
+    return p.returncode, p.stdout + p.stderr
+
+
+def samples(out):
+    n = 0
+    for line in out.splitlines():
+        try:
+            json.loads(line)
+            n += 1
+        except ValueError:
+            pass
+    return n
+
+
+def case_outsiders(c):
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(20.0, 90)
+    ground = c.ground_exe
+    bench = os.path.join(c.bin_dir, "bench_bus_latency")
+    dom = ["--domain", str(c.domain)]
+
+    # no credentials at all
+    rc, out = run(c, [ground, *dom, "--insecure", "--json", "--timeout-s", "10", "hold", "--id", "rogue-hold"])
+    g.log(f"unauthenticated hold: exit {rc}: {out.strip()[-200:]}")
+    g.check(rc != 0 and "no service is listening" in out, "an unauthenticated ground command found a listener")
+    rc, out = run(c, [ground, *dom, "--insecure", "--json", "echo", "attitude/state", "--duration-s", "4"])
+    g.check(samples(out) == 0, f"an unauthenticated reader received {samples(out)} attitude/state samples")
+    for kind, topic in (("command", "attitude/command"), ("state", "attitude/state")):
+        rc, out = run(c, [bench, "--role", "ping", "--insecure", *dom, "--type", kind, "--ping-topic", topic,
+                          "--pong-topic", "ephemeris/state", "--match-timeout-s", "5", "--quiet"])
+        g.log(f"unauthenticated {topic} writer: exit {rc}: {out.strip()[-160:]}")
+        g.check(rc == 3 and "no pong matched" in out, f"an unauthenticated {topic} writer matched (exit {rc})")
+
+    # an identity from another CA, with the very same subject names
+    with tempfile.TemporaryDirectory(prefix="rogue-pki-") as rogue:
+        subprocess.run([os.path.join(c.repo, "deploy", "security", "make-pki.sh"), rogue], check=True,
+                       capture_output=True, env=c.env, timeout=120)
+        rc, out = run(c, [ground, *dom, "--pki-dir", rogue, "--json", "--timeout-s", "10", "hold", "--id", "foreign-hold"])
+        g.log(f"other-CA hold: exit {rc}: {out.strip()[-200:]}")
+        g.check(rc != 0 and "no service is listening" in out, "a ground command from another CA found a listener")
+        rc, out = run(c, [ground, *dom, "--pki-dir", rogue, "--json", "echo", "attitude/state", "--duration-s", "4"])
+        g.check(samples(out) == 0, f"a reader from another CA received {samples(out)} attitude/state samples")
+
+    # the viewer watches but cannot command
+    rc, out = run(c, [ground, *dom, "--identity", "viewer", "--json", "--timeout-s", "10", "hold", "--id", "viewer-hold"])
+    g.log(f"viewer hold: exit {rc}: {out.strip()[-200:]}")
+    g.check(rc == 2 and "cannot create writer for ground/command" in out, "the viewer could create a command writer")
+    rc, out = run(c, [ground, *dom, "--identity", "viewer", "--json", "echo", "attitude/state", "--count", "5"])
+    g.check(rc == 0 and samples(out) == 5, f"the viewer could not read attitude/state (exit {rc}, {samples(out)} samples)")
+
+    # the operator still commands, nothing of the outsiders reached a service, the vehicle never moved
+    rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)
+    g.check(rc == 0, f"the operator's hold exited {rc}: {out}")
+    for rogue_id in ("rogue-hold", "foreign-hold", "viewer-hold"):
+        g.check(not w.acks(rogue_id), f"{rogue_id} was acknowledged by a service")
+    worst = max(e["attitude_error_deg"] for e in w.events("attitude"))
+    g.log(f"worst tracking error while the outsiders tried: {worst:.3f} deg")
+    g.check(worst <= 0.5, f"the vehicle left its hold: tracking error {worst:.3f} deg")
+    c.stop_graph()
+
+
+def latest_sim_time(w):
+    return max((e["t_s"] for e in w.events("attitude")), default=0.0)
+
+
+def health_of(c, pid):
+    """The system/health samples of process `pid` seen by the viewer within 3 s."""
+    rc, out = run(c, [c.ground_exe, "--domain", str(c.domain), "--json", "echo", "system/health", "--duration-s", "3"])
+    found = []
+    for line in out.splitlines():
+        try:
+            h = json.loads(line)
+        except ValueError:
+            continue
+        if h.get("pid") == pid:
+            found.append(h)
+    return found
+
+
+def case_restarts(c):
+    for start in (1, 2):
+        w = c.watch()
+        t0 = time.monotonic()
+        c.start_graph()
+        up = time.monotonic()
+        w.wait_sim_time(1.0, 60)
+        g.log(f"start {start}: graph up {up - t0:.1f} s after launch; first sim second {time.monotonic() - up:.1f} s later")
+        for name in FLIGHT_SERVICES:
+            old = c.pids()[name]
+            os.kill(old, signal.SIGKILL)
+            killed = time.monotonic()
+            new = wait_restart(c, name, old)
+            since = latest_sim_time(w)
+            w.wait_sim_time(since + 60.0, 30)
+            g.log(f"start {start}: {name} pid {old} -> {new}; the clock ran 60 s past t={since:.0f} s "
+                  f"{time.monotonic() - killed:.1f} s after the kill")
+            ticks = [h["ticks"] for h in health_of(c, new)]
+            g.check(len(ticks) >= 2 and ticks[-1] > ticks[0],
+                    f"start {start}: the restarted {name} (pid {new}) has no counting health at the viewer: {ticks}")
+        c.stop_graph(lockstep_gaps_allowed=True)
+        c.watches = []
+
+
+def wait_restart(c, name, old_pid):
+    return c.wait_for(f"a new {name} pid", lambda: (lambda p: p if p not in (None, old_pid) else None)(
+        c.pids().get(name)), 30)
+
+
+def case_insecure(c):
+    c.ground_security = ["--insecure"]
+    w = c.watch()
+    c.start_graph("--insecure")
+    w.wait_sim_time(30.0, 60)
+    g.check("configuration error" not in c.launcher_output(), "the insecure graph stopped on a configuration error")
+    dom = ["--domain", str(c.domain)]
+    rc, out = run(c, [c.ground_exe, *dom, "--insecure", "--json", "echo", "system/health", "--duration-s", "3"])
+    details = {}
+    for line in out.splitlines():
+        try:
+            h = json.loads(line)
+        except ValueError:
+            continue
+        details[h["service"]] = h["detail"]
+    g.log(f"insecure health details: {details}")
+    g.check(set(g.SERVICES) <= set(details), f"health of {sorted(set(g.SERVICES) - set(details))} missing")
+    g.check(all(d.startswith("INSECURE bus") for d in details.values()), f"a service hides that it is insecure: {details}")
+    rc, out = run(c, [c.ground_exe, *dom, "--identity", "viewer", "--json", "echo", "attitude/state", "--duration-s", "3"])
+    g.check(samples(out) == 0, f"a secured viewer received {samples(out)} samples from the insecure graph")
+    c.stop_graph()
+
+
+CASES = {"outsiders": case_outsiders, "restarts": case_restarts, "insecure": case_insecure}
+
+
+if __name__ == "__main__":
+    g.run_case(CASES, lambda case: WATCHDOG_S, __doc__)

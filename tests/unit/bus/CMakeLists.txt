@@ -1,0 +1,2 @@
+gnc_unit_test(bus_tests peer_authentication_test.cpp)
+target_link_libraries(bus_tests PRIVATE gnc_bus)

@@ -246,17 +246,7 @@ def steady_rss_kib(pid, samples=6, period_s=0.2):
 
 def writer_instances(c):
     """Keyed instances each service's writers hold (system/health's writer_instances), from 3 s of health."""
-    out = subprocess.run(c.ground_argv("echo", "system/health", "--duration-s", "3"), capture_output=True, text=True,
-                         env=c.env, timeout=30).stdout
-    latest = {}
-    for line in out.splitlines():
-        try:
-            h = json.loads(line)
-        except ValueError:
-            continue
-        if "writer_instances" in h:
-            latest[h["service"]] = h["writer_instances"]
-    return latest
+    return {h["service"]: h["writer_instances"] for h in c.health_samples() if "writer_instances" in h}
 
 
 def soak(hours):

@@ -325,6 +325,18 @@ class Case:
         return [self.ground_exe, "--domain", str(self.domain), *self.ground_security, "--json", "--timeout-s",
                 str(timeout_s), *args]
 
+    def health_samples(self, duration_s=3):
+        """Every system/health sample `gnc-ground echo` receives within duration_s wall seconds, as dicts."""
+        out = subprocess.run(self.ground_argv("echo", "system/health", "--duration-s", str(duration_s)),
+                             capture_output=True, text=True, env=self.env, timeout=30 + duration_s).stdout
+        samples = []
+        for line in out.splitlines():
+            try:
+                samples.append(json.loads(line))
+            except ValueError:
+                continue      # a warning on stderr
+        return [h for h in samples if "service" in h]
+
     def watch(self):
         w = Watch(self)
         self.watches.append(w)

@@ -114,16 +114,7 @@ def latest_sim_time(w):
 
 def health_of(c, pid):
     """The system/health samples of process `pid` seen by the viewer within 3 s."""
-    rc, out = run(c, [c.ground_exe, "--domain", str(c.domain), "--json", "echo", "system/health", "--duration-s", "3"])
-    found = []
-    for line in out.splitlines():
-        try:
-            h = json.loads(line)
-        except ValueError:
-            continue
-        if h.get("pid") == pid:
-            found.append(h)
-    return found
+    return [h for h in c.health_samples() if h.get("pid") == pid]
 
 
 def case_restarts(c):
@@ -162,14 +153,7 @@ def case_insecure(c):
     w.wait_sim_time(30.0, 60)
     g.check("configuration error" not in c.launcher_output(), "the insecure graph stopped on a configuration error")
     dom = ["--domain", str(c.domain)]
-    rc, out = run(c, [c.ground_exe, *dom, "--insecure", "--json", "echo", "system/health", "--duration-s", "3"])
-    details = {}
-    for line in out.splitlines():
-        try:
-            h = json.loads(line)
-        except ValueError:
-            continue
-        details[h["service"]] = h["detail"]
+    details = {h["service"]: h["detail"] for h in c.health_samples()}
     g.log(f"insecure health details: {details}")
     g.check(set(g.SERVICES) <= set(details), f"health of {sorted(set(g.SERVICES) - set(details))} missing")
     g.check(all(d.startswith("INSECURE bus") for d in details.values()), f"a service hides that it is insecure: {details}")

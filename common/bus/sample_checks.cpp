@@ -1,0 +1,180 @@
+#include "bus/sample_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace gnc::bus {
+namespace {
+
+// Plausibility bounds, far outside anything the graph produces and far inside what would break a model: an ISS
+// orbit is at |r| ~ 6.8e6 m and |v| ~ 7.7e3 m/s; body rates of a station are mrad/s, torques kN·m.
+constexpr double kMinOrbitRadiusM = 6.0e6;
+constexpr double kMaxOrbitRadiusM = 1.0e8;
+constexpr double kMaxSpeedMps = 2.0e4;
+constexpr double kMaxRateRadps = 1.0;
+constexpr double kMaxAccelRadps2 = 1.0;
+constexpr double kMaxTorqueNm = 1.0e7;
+constexpr double kMaxAngleDeg = 360.0;
+constexpr double kMaxControlRateHz = 1000.0;
+
+template <std::size_t N>
+bool valid_utf8(const eprosima::fastrtps::fixed_string<N>& text) {
+  return gnc::bus::valid_utf8(std::string_view(text.c_str(), text.size()));
+}
+
+bool finite(double x) { return std::isfinite(x); }
+bool finite(const gnc::Vector3& v) { return finite(v.x()) && finite(v.y()) && finite(v.z()); }
+double norm(const gnc::Vector3& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()); }
+bool bounded(const gnc::Vector3& v, double max_norm) { return finite(v) && norm(v) <= max_norm; }
+bool angle(double deg) { return finite(deg) && std::abs(deg) <= kMaxAngleDeg; }
+
+// Unit within kUnitTolerance: renormalised in place; else false.
+bool make_unit(gnc::Quaternion& q) {
+  const double n = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (!finite(n) || std::abs(n - 1.0) > kUnitTolerance) return false;
+  q.w(q.w() / n);
+  q.x(q.x() / n);
+  q.y(q.y() / n);
+  q.z(q.z() / n);
+  return true;
+}
+
+bool make_unit(gnc::Vector3& v) {
+  const double n = norm(v);
+  if (!finite(n) || std::abs(n - 1.0) > kUnitTolerance) return false;
+  v.x(v.x() / n);
+  v.y(v.y() / n);
+  v.z(v.z() / n);
+  return true;
+}
+
+Refusal check_header(const gnc::Header& h) {
+  if (!valid_utf8(h.source())) return "source not UTF-8";
+  if (!finite(h.stamp().t_s())) return "time not finite";
+  if (h.stamp().t_s() < 0.0) return "time negative";
+  if (h.stamp().tick() > kMaxTick) return "tick out of range";
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool valid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t extra = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, cp = c & 0x07;
+    } else {
+      return false;  // a continuation byte first, or 0xF8..0xFF
+    }
+    if (i + extra >= text.size()) return false;  // truncated sequence
+    for (std::size_t k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(text[i + k]);
+      if ((cc & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    // Overlong forms, UTF-16 surrogates and code points beyond U+10FFFF are not UTF-8 (RFC 3629).
+    static constexpr std::uint32_t kMin[4] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[extra] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
+Refusal check(gnc::EphemerisState& e) {
+  if (auto why = check_header(e.header())) return why;
+  const double rate = e.control_rate_hz();
+  if (!finite(rate) || rate <= 0.0 || rate > kMaxControlRateHz) return "control rate out of range";
+  // The clock stamps t = k / rate; anything else is not a tick of this clock.
+  const double t = e.header().stamp().t_s();
+  const double t_of_tick = static_cast<double>(e.header().stamp().tick()) / rate;
+  if (std::abs(t - t_of_tick) > 1e-9 * std::max(1.0, t)) return "time does not match the tick";
+  const double scale = e.time_scale();
+  if (!finite(scale) || scale < 0.0 || scale > 10000.0 || (scale > 0.0 && scale < 0.01)) return "time scale out of range";
+  if (!finite(e.synthetic_beta_deg()) || std::abs(e.synthetic_beta_deg()) > 90.0) return "beta out of range";
+  if (!finite(e.beta_deg()) || std::abs(e.beta_deg()) > 90.0) return "beta out of range";
+  if (!finite(e.epoch_jd_utc())) return "epoch not finite";
+  const double r = norm(e.r_I());
+  if (!finite(e.r_I()) || r < kMinOrbitRadiusM || r > kMaxOrbitRadiusM) return "position out of range";
+  if (!bounded(e.v_I(), kMaxSpeedMps)) return "velocity out of range";
+  if (!make_unit(e.q_L_I())) return "quaternion not unit";
+  if (!bounded(e.w_LI_I(), kMaxRateRadps)) return "rate out of range";
+  if (!make_unit(e.sun_I())) return "sun vector not unit";
+  if (!angle(e.orbit_angle_from_noon_deg())) return "angle out of range";
+  for (double x : {e.orbit_noon_t_s(), e.next_orbit_noon_t_s(), e.eclipse_entry_t_s(), e.eclipse_exit_t_s()})
+    if (!finite(x)) return "event time not finite";
+  return std::nullopt;
+}
+
+Refusal check(gnc::AttitudeCommand& c) {
+  if (auto why = check_header(c.header())) return why;
+  if (!valid_utf8(c.command_id())) return "command id not UTF-8";
+  if (c.mode() != gnc::COMMAND_HOLD && c.mode() != gnc::COMMAND_MANEUVER) return "mode out of range";
+  if (!make_unit(c.q_B_I()) || !make_unit(c.q_B_L())) return "quaternion not unit";
+  if (!bounded(c.w_B(), kMaxRateRadps)) return "rate out of range";
+  if (!bounded(c.w_dot_B(), kMaxAccelRadps2)) return "acceleration out of range";
+  if (!bounded(c.tau_ff_B(), kMaxTorqueNm)) return "torque out of range";
+  return std::nullopt;
+}
+
+Refusal check(gnc::AttitudeState& s) {
+  if (auto why = check_header(s.header())) return why;
+  if (!valid_utf8(s.command_id())) return "command id not UTF-8";
+  if (s.mode() != "TRACKING" && s.mode() != "SAFE_HOLD") return "mode out of range";
+  if (!make_unit(s.q_B_I()) || !make_unit(s.q_B_L())) return "quaternion not unit";
+  if (!angle(s.yaw_deg()) || !angle(s.pitch_deg()) || !angle(s.roll_deg())) return "angle out of range";
+  if (!bounded(s.w_B(), kMaxRateRadps)) return "rate out of range";
+  if (!bounded(s.tau_cmd_B(), kMaxTorqueNm) || !bounded(s.tau_applied_B(), kMaxTorqueNm) ||
+      !bounded(s.tau_env_B(), kMaxTorqueNm))
+    return "torque out of range";
+  if (!finite(s.propellant_kg()) || s.propellant_kg() < 0.0) return "propellant out of range";
+  if (!finite(s.attitude_error_deg()) || s.attitude_error_deg() < 0.0 || s.attitude_error_deg() > 180.0)
+    return "angle out of range";
+  return std::nullopt;
+}
+
+Refusal check(gnc::ThermalStatus& s) {
+  if (auto why = check_header(s.header())) return why;
+  if (!valid_utf8(s.maneuver_id())) return "maneuver id not UTF-8";
+  if (!finite(s.sun_B()) || !finite(s.max_cone_dwell_dir_B())) return "vector not finite";
+  for (double x : {s.sun_rate_deg_per_min(), s.window_start_t_s(), s.window_avg_rate_deg_per_min(),
+                   s.min_window_avg_rate_deg_per_min()})
+    if (!finite(x)) return "rate not finite";
+  if (!finite(s.max_cone_dwell_min()) || s.max_cone_dwell_min() < 0.0) return "dwell out of range";
+  for (double d : s.axis_dwell_min())
+    if (!finite(d) || d < 0.0) return "dwell out of range";
+  return std::nullopt;
+}
+
+Refusal TickOrder::admit(std::uint64_t writer_key, std::uint64_t tick) {
+  if (!newest_ || tick == *newest_) {
+    newest_ = tick;
+    return std::nullopt;
+  }
+  if (tick < *newest_) return "tick went backwards";
+  if (tick - *newest_ <= max_step_ticks_) {
+    newest_ = tick;
+    refused_jump_.reset();
+    return std::nullopt;
+  }
+  if (refused_jump_ && refused_jump_->writer_key == writer_key && tick > refused_jump_->tick &&
+      tick - refused_jump_->tick <= max_step_ticks_) {
+    newest_ = tick;  // the jump is confirmed by its successor: the stream moved on
+    refused_jump_.reset();
+    return std::nullopt;
+  }
+  refused_jump_ = Jump{writer_key, tick};
+  return "tick jumped ahead";
+}
+
+}  // namespace gnc::bus

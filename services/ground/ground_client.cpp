@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "bus/convert.hpp"
+#include "runtime/topology.hpp"
 
 namespace gnc::ground {
 
@@ -57,23 +59,48 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers, bool commands) : bu
         });
 }
 
+namespace {
+
+// How many services read ground/command according to the topology (0 if it cannot be read: then only the
+// stability rule below applies).
+int service_command_readers() {
+  try {
+    int n = 0;
+    for (const auto& [name, p] : runtime::load_topology(runtime::default_topology_path()).participants)
+      if (name != "gnc-ground" && p.reads.count(std::string(bus::kGroundCommand.name))) ++n;
+    return n;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
 bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout) {
   if (!command_writer_) throw std::logic_error("GroundClient: created without the ground/command writer");
   if (!command_writer_->wait_for_readers(1, match_timeout)) return false;
-  // Several services read ground/command (planner, ephemeris, thermal monitor) and discovery is not instant:
-  // a volatile command written when only the first of them has matched is lost for the others. Wait until the
-  // number of matched readers has been stable for a while (bounded), then write.
+  // Several services read ground/command (planner, ephemeris, thermal monitor) and each one matches only once it
+  // has authenticated with this new participant, one handshake each, seconds apart on a loaded machine: a
+  // volatile command written before its service's reader matched is lost for it. So write once every service
+  // the topology names has matched; failing that (a service is down), once the count has been stable for a
+  // while; at the latest after the bound.
+  const int expected = service_command_readers();
   const auto start = std::chrono::steady_clock::now();
   auto stable_since = start;
   int matched = command_writer_->matched();
-  while (std::chrono::steady_clock::now() - stable_since < std::chrono::milliseconds(750) &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(5)) {
+  const auto stable_for = std::chrono::milliseconds(expected > 0 ? 3000 : 750);
+  while ((expected == 0 || matched < expected) && std::chrono::steady_clock::now() - stable_since < stable_for &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(8)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (command_writer_->matched() != matched) {
       matched = command_writer_->matched();
       stable_since = std::chrono::steady_clock::now();
     }
   }
+  if (expected > 0 && matched < expected)
+    std::cerr << "gnc-ground: warning: sending with " << matched << " of the " << expected
+              << " ground/command readers of the topology matched (a service is down or not yet authenticated)"
+              << std::endl;
   command.header(bus::make_header("gnc-ground", ++seq_, 0.0, 0));
   return command_writer_->write(command);
 }

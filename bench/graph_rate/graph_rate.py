@@ -268,8 +268,8 @@ def run_once(opts, variant, domain):
         gcmd = [os.path.join(opts.bin_dir, "gnc-ground"), "--domain", str(domain), *ground_security, "--json", "--timeout-s",
                 f"{opts.timeout_s:g}", "maneuver", "--to", opts.to, "--algorithm", "eigenaxis", "--duration-min",
                 f"{opts.duration_min:g}", "--start", "now", "--wait"]
-        # gnc-ground sends once, 200 ms after its first match; ground/command is volatile, so on a loaded machine
-        # the planner may match too late and never see it. Resend (new command id) when it does not ack.
+        # gnc-ground sends once, when every service reading ground/command has matched (at most 8 s); the topic is
+        # volatile, so a planner that matches later still never sees it. Resend (new command id) when it does not ack.
         terminal = ("REJECTED", "FAILED", "ABORTED")
         for attempt in range(1, opts.send_attempts + 1):
             tag = "" if attempt == 1 else f".{attempt}"

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "bus/convert.hpp"
+
 namespace gnc::bus {
 namespace {
 
@@ -24,15 +26,15 @@ bool valid_utf8(const eprosima::fastrtps::fixed_string<N>& text) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
-bool finite(const gnc::Vector3& v) { return finite(v.x()) && finite(v.y()) && finite(v.z()); }
+bool finite(const gnc::Vector3& v) { return is_finite(v); }
 double norm(const gnc::Vector3& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()); }
 bool bounded(const gnc::Vector3& v, double max_norm) { return finite(v) && norm(v) <= max_norm; }
 bool angle(double deg) { return finite(deg) && std::abs(deg) <= kMaxAngleDeg; }
 
-// Unit within kUnitTolerance: renormalised in place; else false.
+// Unit within kUnitTolerance (the bus's one rule, is_valid_unit): renormalised in place; else false.
 bool make_unit(gnc::Quaternion& q) {
+  if (!is_valid_unit(q, kUnitTolerance)) return false;
   const double n = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
-  if (!finite(n) || std::abs(n - 1.0) > kUnitTolerance) return false;
   q.w(q.w() / n);
   q.x(q.x() / n);
   q.y(q.y() / n);

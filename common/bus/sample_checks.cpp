@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bus/convert.hpp"
+#include "bus/text.hpp"
 
 namespace gnc::bus {
 namespace {
@@ -60,38 +61,6 @@ Refusal check_header(const gnc::Header& h) {
 }
 
 }  // namespace
-
-bool valid_utf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t extra = 0;
-    std::uint32_t cp = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      extra = 1, cp = c & 0x1F;
-    } else if ((c & 0xF0) == 0xE0) {
-      extra = 2, cp = c & 0x0F;
-    } else if ((c & 0xF8) == 0xF0) {
-      extra = 3, cp = c & 0x07;
-    } else {
-      return false;  // a continuation byte first, or 0xF8..0xFF
-    }
-    if (i + extra >= text.size()) return false;  // truncated sequence
-    for (std::size_t k = 1; k <= extra; ++k) {
-      const auto cc = static_cast<unsigned char>(text[i + k]);
-      if ((cc & 0xC0) != 0x80) return false;
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    // Overlong forms, UTF-16 surrogates and code points beyond U+10FFFF are not UTF-8 (RFC 3629).
-    static constexpr std::uint32_t kMin[4] = {0, 0x80, 0x800, 0x10000};
-    if (cp < kMin[extra] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return false;
-    i += extra + 1;
-  }
-  return true;
-}
 
 Refusal check(gnc::EphemerisState& e) {
   if (auto why = check_header(e.header())) return why;
@@ -156,6 +125,50 @@ Refusal check(gnc::ThermalStatus& s) {
   for (double d : s.axis_dwell_min())
     if (!finite(d) || d < 0.0) return "dwell out of range";
   return std::nullopt;
+}
+
+Refusal check(gnc::ManeuverPlan& p) {
+  if (auto why = check_header(p.header())) return why;
+  if (!valid_utf8(p.plan_id()) || !valid_utf8(p.algorithm()) || !valid_utf8(p.from_attitude()) ||
+      !valid_utf8(p.to_attitude()) || !valid_utf8(p.screening()))
+    return "text not UTF-8";
+  if (p.plan_id().size() == 0) return "plan id empty";
+  if (!finite(p.start_t_s()) || p.start_t_s() < 0.0) return "start out of range";
+  if (!finite(p.duration_s()) || p.duration_s() <= 0.0) return "duration out of range";
+  for (double x : {p.predicted_propellant_kg(), p.eigenaxis_propellant_kg(), p.min_sunlit_avg_rate_deg_per_min(),
+                   p.max_cone_dwell_min()})
+    if (!finite(x)) return "number not finite";
+  double previous_t_s = -1.0;
+  for (auto& s : p.samples()) {
+    if (!finite(s.t_s()) || s.t_s() <= previous_t_s) return "plan samples not in time order";
+    previous_t_s = s.t_s();
+    if (!make_unit(s.q_B_I())) return "quaternion not unit";
+    if (!bounded(s.w_B(), kMaxRateRadps)) return "rate out of range";
+    if (!bounded(s.tau_B(), kMaxTorqueNm)) return "torque out of range";
+  }
+  return std::nullopt;
+}
+
+Refusal check_command(const gnc::GroundCommand& c) {
+  if (c.command_id().size() == 0) return "command id is empty";
+  if (!valid_utf8(c.command_id())) return "command id is not UTF-8";
+  if (!valid_utf8(c.header().source())) return "source is not UTF-8";
+  const auto kind = static_cast<std::int64_t>(c.kind());
+  if (kind < gnc::GROUND_MANEUVER || kind > gnc::GROUND_SET_TIME_SCALE) return "unknown command kind";
+  if (!valid_utf8(c.from_attitude()) || !valid_utf8(c.to_attitude()) || !valid_utf8(c.alarm_id()) ||
+      !valid_utf8(c.algorithm()) || !valid_utf8(c.start()))
+    return "a text field is not UTF-8";
+  if (!finite(c.duration_min()) || !finite(c.time_scale())) return "a number is not finite";
+  return std::nullopt;
+}
+
+std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the 16 bytes of the GUID
+  for (std::size_t i = 0; i < 16; ++i) {
+    h ^= static_cast<std::uint8_t>(handle.value[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
 }
 
 Refusal TickOrder::admit(std::uint64_t writer_key, std::uint64_t tick) {

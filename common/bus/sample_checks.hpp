@@ -10,9 +10,15 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+#include "bus/text.hpp"
 #include "gnc_attitude.h"
 #include "gnc_ephemeris.h"
+#include "gnc_ground.h"
+#include "gnc_plan.h"
 #include "gnc_thermal.h"
 
 namespace gnc::bus {
@@ -24,12 +30,26 @@ constexpr std::uint64_t kMaxTick = std::uint64_t{1} << 53;
 // How far a unit quaternion's norm may be from 1 and still be renormalised.
 constexpr double kUnitTolerance = 1e-6;
 
-bool valid_utf8(std::string_view text);
-
+// The flight streams and the plan: refused on arrival, counted, never seen by a model.
 Refusal check(gnc::EphemerisState& sample);
 Refusal check(gnc::AttitudeCommand& sample);
 Refusal check(gnc::AttitudeState& sample);
 Refusal check(gnc::ThermalStatus& sample);
+Refusal check(gnc::ManeuverPlan& sample);
+
+// The fields every ground command must have right whatever its kind (the kind's own fields are its handler's
+// business): a non-empty UTF-8 id, a kind in range, UTF-8 text, finite numbers. A command is answered, not
+// dropped: its receiver acks REJECTED with this reason.
+Refusal check_command(const gnc::GroundCommand& command);
+
+// The streams whose samples are control ticks (header.stamp.tick counts the clock's periods).
+template <typename T>
+constexpr bool is_tick_stream = std::is_same_v<T, gnc::EphemerisState> || std::is_same_v<T, gnc::AttitudeCommand> ||
+                                std::is_same_v<T, gnc::AttitudeState> || std::is_same_v<T, gnc::ThermalStatus>;
+
+// An opaque key of the writer of a sample (its DDS publication handle, i.e. the writer's GUID), as TickOrder and
+// the liveliness status name it.
+std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& publication_handle);
 
 // The order of one tick stream as a consumer follows it (ephemeris/state, attitude/command, attitude/state,
 // thermal/status), whoever writes it: ticks never go backwards (the newest may come again: a restarted clock

@@ -45,6 +45,7 @@ std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& r, con
   if (!(r.duration_min > 0.0)) return "duration must be positive (got " + number(r.duration_min) + " min)";
   if (r.duration_min > env.max_duration_min) return "duration above " + number(env.max_duration_min) + " min";
   out.duration_s = r.duration_min * 60.0;
+  if (out.duration_s < dt_s) return "duration " + number(out.duration_s) + " s is shorter than one control period (" + number(dt_s) + " s)";
 
   const double earliest = t_now_s + dt_s;
   if (r.start == "now") {
@@ -58,6 +59,9 @@ std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& r, con
     const auto [ptr, ec] = std::from_chars(first, last, t);
     if (ec != std::errc() || ptr != last || !std::isfinite(t)) return "start '" + r.start + "' is not t=SECONDS";
     if (t < earliest) return "start time t=" + number(t) + " s is in the past (now " + number(t_now_s) + " s)";
+    if (t > t_now_s + env.max_start_lead_s)
+      return "start time t=" + number(t) + " s is more than " + number(env.max_start_lead_s / 86400.0) + " days ahead (now " +
+             number(t_now_s) + " s)";
     out.t0_s = t;
   } else {
     return "unknown start '" + r.start + "' (expected now, orbit-noon or t=SECONDS)";

@@ -22,6 +22,7 @@ struct Envelope {
   double max_rate_rel_lvlh_deg_per_s = 0.2;  // DESIGN §8 operational envelope
   double max_duration_min = 600.0;
   double from_tolerance_deg = 2.0;           // --from must be where the vehicle is told to be
+  double max_start_lead_s = 7.0 * 86400.0;   // a plan further ahead rests on an ephemeris nobody has checked
 };
 
 struct ResolvedRequest {
@@ -37,7 +38,8 @@ bool is_optimal(const std::string& algorithm);  // opm | tcopm (planned by maneu
 
 // Resolves the start ("now" = the next tick, or `now_lead_s` after now when that is later — the optimal planners
 // need the time of their solve; "orbit-noon" = the first noon at or after the next tick; "t=S" absolute sim seconds,
-// not in the past) and checks every field. Returns the reason when the request cannot be flown. The eigenaxis peak
+// not in the past, at most max_start_lead_s ahead) and checks every field; a duration shorter than one control
+// period is refused (it could not even be sampled). Returns the reason when the request cannot be flown. The eigenaxis peak
 // rate is checked here; the optimal planners' envelope, duration and torque limits by OptimalPlanner::prepare().
 std::variant<ResolvedRequest, std::string> resolve(const ManeuverRequest& request, const math::Quat& current_q_B_L,
                                                    double t_now_s, double control_dt_s, const ephem::EphemerisModel& ephemeris,

@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -439,6 +441,30 @@ std::vector<SearchWindow> search_windows(const RendezvousCase& c) {
     out.push_back(std::move(sw));
   }
   return out;
+}
+
+namespace {
+
+double window_points(const OrbitWindow& w, double step_rad) {
+  if (!(step_rad > 0.0) || !std::isfinite(step_rad)) return 0.0;  // refused later, with its reason
+  const double per_rev = std::floor(std::max(0.0, w.u_to_rad - w.u_from_rad) / step_rad) + 1.0;
+  const double revs = std::max(0.0, double(w.revolution_last) - double(w.revolution_first) + 1.0);
+  return per_rev * revs;
+}
+
+}  // namespace
+
+double grid_point_count(const RendezvousCase& c) {
+  double points = 0.0;
+  if (c.search)
+    for (const auto& w : c.search->windows) points += window_points(w, c.search->grid_step_rad);
+  if (c.optimum) {
+    const auto& o = *c.optimum;
+    if (o.span_psi_rad && o.grid_step_rad > 0.0) points += std::floor(std::max(0.0, *o.span_psi_rad) / o.grid_step_rad) + 2.0;
+    for (const auto& w : o.windows) points += window_points(w, o.grid_step_rad);
+    if (o.include_points) points += double(c.points.size());
+  }
+  return std::isfinite(points) ? points : std::numeric_limits<double>::max();
 }
 
 }  // namespace gnc::rendezvous

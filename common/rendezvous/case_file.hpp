@@ -88,4 +88,9 @@ std::vector<GridPoint> optimum_grid(const RendezvousCase& c);
 // The search windows as candidate lists.
 std::vector<SearchWindow> search_windows(const RendezvousCase& c);
 
+// How many grid points planning `c` would generate (the search windows' candidates plus the optimum's grid), from
+// the windows' sizes alone: what a service checks against its budget before it builds any of them. An upper
+// bound (points after rendezvous are not subtracted); saturates instead of overflowing.
+double grid_point_count(const RendezvousCase& c);
+
 }  // namespace gnc::rendezvous

@@ -31,6 +31,17 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.duplicates_ignored(c.duplicates_ignored);
   h.writer_instances(static_cast<std::uint32_t>(c.writer_instances));
   h.restored(c.restored);
+  h.samples_refused(c.samples_refused);
+  std::vector<gnc::SampleRefusals> refusals;
+  for (const auto& r : c.refusals) {
+    if (refusals.size() == gnc::MAX_REFUSAL_KINDS) break;
+    gnc::SampleRefusals w;
+    w.topic(r.topic.substr(0, 32));
+    w.reason(r.reason.substr(0, 48));
+    w.count(r.count);
+    refusals.push_back(w);
+  }
+  h.refusals(refusals);
   // An unauthenticated bus is said on every sample, first, where no operator can miss it.
   h.detail((insecure_ ? "INSECURE bus (no DDS-Security): " + detail : detail).substr(0, 160));
   writer_.write(h);

@@ -3,10 +3,12 @@
 // readers see a dead or hung service within the 1-s lease.
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "bus/bus.hpp"
 #include "gnc_health.h"
 #include "gnc_healthPubSubTypes.h"
+#include "runtime/refusals.hpp"
 
 namespace gnc::runtime {
 
@@ -22,6 +24,8 @@ struct HealthCounters {
   std::uint64_t duplicates_ignored = 0;  // ground commands whose id was seen before
   bool restored = false;                 // started from a checkpoint
   std::uint64_t writer_instances = 0;    // keyed instances registered on its writers (a gauge, not a count)
+  std::uint64_t samples_refused = 0;     // input samples refused before a model saw them
+  std::vector<RefusalCount> refusals;    // by topic and reason, most frequent first
 };
 
 class HealthReporter {

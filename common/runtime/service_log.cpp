@@ -3,17 +3,20 @@
 #include <cstdio>
 #include <mutex>
 
+#include "bus/text.hpp"
+
 namespace gnc::runtime {
 namespace {
 std::mutex g_log_mutex;
 }
 
 void ServiceLog::emit(const char* level, std::string_view message) const {
+  const std::string text = bus::printable(message);
   std::lock_guard lock(g_log_mutex);
   if (has_time_)
-    std::fprintf(stdout, "[t=%9.1f s] %s%s: %.*s\n", t_s_, level, service_.c_str(), static_cast<int>(message.size()), message.data());
+    std::fprintf(stdout, "[t=%9.1f s] %s%s: %s\n", t_s_.load(), level, service_.c_str(), text.c_str());
   else
-    std::fprintf(stdout, "[t=      --- ] %s%s: %.*s\n", level, service_.c_str(), static_cast<int>(message.size()), message.data());
+    std::fprintf(stdout, "[t=      --- ] %s%s: %s\n", level, service_.c_str(), text.c_str());
   std::fflush(stdout);
 }
 

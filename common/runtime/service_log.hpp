@@ -1,5 +1,7 @@
 #pragma once
-// Service logs stamped with simulation time (DESIGN §3): "[t=  1234.5 s] gnc-planner: message".
+// Service logs stamped with simulation time (DESIGN §3): "[t=  1234.5 s] gnc-planner: message". Callable from any
+// thread; text from peers is printed escaped (bus::printable), so a forged id cannot write to the operator's terminal.
+#include <atomic>
 #include <string>
 #include <string_view>
 
@@ -16,8 +18,8 @@ class ServiceLog {
  private:
   void emit(const char* level, std::string_view message) const;
   std::string service_;
-  double t_s_ = 0.0;
-  bool has_time_ = false;
+  std::atomic<double> t_s_{0.0};
+  std::atomic<bool> has_time_{false};
 };
 
 }  // namespace gnc::runtime

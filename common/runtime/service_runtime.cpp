@@ -78,14 +78,26 @@ void ServiceRuntime::on_ground_commands(std::set<gnc::GroundCommandKind> kinds, 
   command_handler_ = std::move(handler);
   declare(bus::kGroundAck, false);
   acks_ = std::make_unique<AckPublisher>(bus_, service_);
-  command_reader_ = reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>(
-      bus::kGroundCommand, [this](const gnc::GroundCommand& c) { on_ground_command(c); });
+  // Not through the sample gate: a command is never dropped in silence, on_ground_command answers every one.
+  declare(bus::kGroundCommand, true);
+  command_reader_ = std::make_unique<bus::Reader<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(
+      bus_, bus::kGroundCommand, [this](const gnc::GroundCommand& c, const auto&) { post([this, c] { on_ground_command(c); }); });
+  deadline_sources_.push_back([p = command_reader_.get()] { return p->deadline_misses(); });
 }
 
 void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
-  if (!command_kinds_.count(c.kind())) return;
+  const auto kind = static_cast<std::int64_t>(c.kind());
+  const bool known_kind = kind >= gnc::GROUND_MANEUVER && kind <= gnc::GROUND_SET_TIME_SCALE;
+  // Another service's kind is its business; a kind nobody knows is answered by every receiver.
+  if (known_kind && !command_kinds_.count(c.kind())) return;
   const std::string id = c.command_id().to_string();
-  if (id.empty()) return;
+  if (const auto why = bus::check_command(c)) {
+    // Answered every time (no de-duplication: an empty or non-UTF-8 id is not an identity to remember).
+    ++counters_.commands_rejected;
+    refusals_.count(bus::kGroundCommand.name, *why);
+    ack(id, gnc::ACK_REJECTED, std::string(*why));
+    return;
+  }
   if (!seen_.first_time(id)) {
     ++duplicates_;
     log_.info("duplicate command " + id + " ignored");
@@ -93,7 +105,13 @@ void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
   }
   seen_text_.clear();  // changed: dumped again by the next save
   ack(id, gnc::ACK_RECEIVED);
-  command_handler_(c);
+  try {
+    command_handler_(c);
+  } catch (const std::exception& e) {
+    // The handler's state is whatever it was when it threw; the command ends here, with the reason.
+    ++counters_.errors;
+    ack(id, gnc::ACK_FAILED, std::string("internal error: ") + e.what());
+  }
   save();  // the id is remembered with whatever the handler changed (it may have checkpointed already)
 }
 
@@ -106,7 +124,13 @@ void ServiceRuntime::ack(const std::string& command_id, gnc::AckState state, con
 
 void ServiceRuntime::checkpoint(const nlohmann::json& service_state) {
   if (!checkpoint_file_) return;
-  last_state_text_ = service_state.dump();
+  try {
+    last_state_text_ = service_state.dump();
+  } catch (const nlohmann::json::exception& e) {  // e.g. text that is not UTF-8: keep the last good state
+    ++counters_.errors;
+    if (counters_.errors % 100 == 1) log_.error(std::string("checkpoint not saved: ") + e.what());
+    return;
+  }
   save();
 }
 
@@ -170,6 +194,11 @@ int ServiceRuntime::run(const Loop& loop) {
     std::uint64_t instances = health_->instances() + (acks_ ? acks_->instances() : 0);
     for (const auto& source : instance_sources_) instances += source();
     counters_.writer_instances = instances;
+    counters_.samples_refused = refusals_.total();
+    if (counters_.samples_refused != refusals_reported_) {  // the breakdown is copied only when it changed
+      refusals_reported_ = counters_.samples_refused;
+      counters_.refusals = refusals_.by_reason();
+    }
     if (now - last_auth_check_ >= std::chrono::seconds(1)) {
       last_auth_check_ = now;
       authentication_note_ = authentication_note();

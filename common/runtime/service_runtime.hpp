@@ -22,6 +22,8 @@
 #include "runtime/ack.hpp"
 #include "runtime/event_queue.hpp"
 #include "runtime/health.hpp"
+#include "runtime/refusals.hpp"
+#include "runtime/sample_gate.hpp"
 #include "runtime/service_log.hpp"
 #include "runtime/service_options.hpp"
 #include "runtime/topology.hpp"
@@ -42,8 +44,12 @@ class ServiceRuntime {
   HealthCounters& counters() { return counters_; }
   const ParticipantTopology& topology() const { return topology_; }
 
+  // Input samples refused (sample checks, tick order, a handler that threw), by topic and reason.
+  RefusalCounts& refusals() { return refusals_; }
+
   // Endpoints. Each must be declared for this service in the topology file (else TopologyError). Reader
-  // callbacks run on the logic thread, in arrival order.
+  // callbacks run on the logic thread, in arrival order, and see only samples their gate admitted (sample_gate.hpp);
+  // an exception thrown by one is contained: that sample is counted as refused, the service goes on.
   template <typename T, typename PubSubType>
   std::unique_ptr<bus::Writer<T, PubSubType>> writer(const bus::TopicSpec& spec) {
     declare(spec, false);
@@ -59,8 +65,14 @@ class ServiceRuntime {
     declare(spec, true);
     typename bus::Reader<T, PubSubType>::OnLiveliness live;
     if (on_liveliness) live = [this, f = std::move(on_liveliness)](const bus::LivelinessChange& c) { post([f, c] { f(c); }); };
+    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name));
     auto r = std::make_unique<bus::Reader<T, PubSubType>>(
-        bus_, spec, [this, f = std::move(on_sample)](const T& s, const auto&) { post([f, s] { f(s); }); }, std::move(live));
+        bus_, spec,
+        [this, gate, f = std::move(on_sample)](const T& s, const auto& info) {
+          T sample = s;
+          if (gate->admit(sample, info)) post([this, gate, f, sample = std::move(sample)] { contained(*gate, [&] { f(sample); }); });
+        },
+        std::move(live));
     deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
     return r;
   }
@@ -76,20 +88,23 @@ class ServiceRuntime {
       bool posted = false;
     };
     auto box = std::make_shared<Mailbox>();
-    auto drain = [box, f = std::move(on_sample)] {
+    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name));
+    auto drain = [this, box, gate, f = std::move(on_sample)] {
       std::optional<T> sample;
       {
         std::lock_guard lock(box->mutex);
         sample.swap(box->latest);
         box->posted = false;
       }
-      if (sample) f(*sample);
+      if (sample) contained(*gate, [&] { f(*sample); });
     };
-    auto r = std::make_unique<bus::Reader<T, PubSubType>>(bus_, spec, [this, box, drain](const T& s, const auto&) {
+    auto r = std::make_unique<bus::Reader<T, PubSubType>>(bus_, spec, [this, box, gate, drain](const T& s, const auto& info) {
+      T checked = s;
+      if (!gate->admit(checked, info)) return;  // checked before the mailbox: a refused sample supersedes nothing
       bool post_now = false;
       {
         std::lock_guard lock(box->mutex);
-        box->latest = s;
+        box->latest = std::move(checked);
         post_now = !box->posted;
         box->posted = true;
       }
@@ -136,6 +151,16 @@ class ServiceRuntime {
 
  private:
   void declare(const bus::TopicSpec& spec, bool read);
+  // Runs one sample's handler; an exception is counted against the sample (refused: "handler error") and logged.
+  template <typename T, typename F>
+  void contained(SampleGate<T>& gate, F&& handler) {
+    try {
+      handler();
+    } catch (const std::exception& e) {
+      ++counters_.errors;
+      gate.refuse("handler error", e.what());
+    }
+  }
   void verify_endpoints() const;
   void on_ground_command(const gnc::GroundCommand& c);
   void save();
@@ -148,6 +173,7 @@ class ServiceRuntime {
   ServiceLog log_;
   EventQueue events_;
   HealthCounters counters_;
+  RefusalCounts refusals_;
   std::unique_ptr<HealthReporter> health_;
   double t_s_ = 0.0;
 
@@ -166,6 +192,7 @@ class ServiceRuntime {
   std::vector<std::function<void()>> liveliness_assertions_;
   std::vector<std::function<std::size_t()>> instance_sources_;
   std::uint64_t dropped_reported_ = 0;
+  std::uint64_t refusals_reported_ = 0;
   std::chrono::steady_clock::time_point last_assert_{};
   std::chrono::steady_clock::time_point last_auth_check_{};
   std::string authentication_note_;

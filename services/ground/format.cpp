@@ -13,6 +13,20 @@ std::string fmt(const char* f, double v) {
 
 nlohmann::json vec(const gnc::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
+// " (3 ephemeris/state: time not finite, ...)": the most frequent refusals, for the health line.
+std::string refusal_summary(const gnc::ServiceHealth& h) {
+  std::string out;
+  std::size_t shown = 0;
+  for (const auto& r : h.refusals()) {
+    if (shown++ == 3) {
+      out += ", ...";
+      break;
+    }
+    out += (out.empty() ? " (" : ", ") + std::to_string(r.count()) + " " + text(r.topic()) + ": " + text(r.reason());
+  }
+  return out.empty() ? out : out + ")";
+}
+
 }  // namespace
 
 std::string stamp(double t_s) { return fmt("[t=%9.1f s]", t_s); }
@@ -48,18 +62,18 @@ const char* alarm_state_name(gnc::AlarmState s) {
 const char* alarm_kind_name(gnc::AlarmKind k) { return k == gnc::ALARM_RATE ? "rate" : "dwell"; }
 
 nlohmann::json to_json(const gnc::CommandAck& a) {
-  return {{"event", "ack"}, {"t_s", a.header().stamp().t_s()}, {"command_id", a.command_id().to_string()},
-          {"state", ack_state_name(a.state())}, {"service", a.header().source().to_string()}, {"reason", a.reason().to_string()}};
+  return {{"event", "ack"}, {"t_s", a.header().stamp().t_s()}, {"command_id", text(a.command_id())},
+          {"state", ack_state_name(a.state())}, {"service", text(a.header().source())}, {"reason", text(a.reason())}};
 }
 
 nlohmann::json to_json(const gnc::SsvAlarm& a) {
   return {{"event", "alarm"},
           {"t_s", a.header().stamp().t_s()},
-          {"alarm_id", a.alarm_id().to_string()},
+          {"alarm_id", text(a.alarm_id())},
           {"kind", alarm_kind_name(a.kind())},
           {"state", alarm_state_name(a.state())},
           {"predicted", a.predicted()},
-          {"maneuver_id", a.maneuver_id().to_string()},
+          {"maneuver_id", text(a.maneuver_id())},
           {"raised_t_s", a.raised_t_s()},
           {"cleared_t_s", a.cleared_t_s()},
           {"acknowledged_t_s", a.acknowledged_t_s()},
@@ -68,14 +82,14 @@ nlohmann::json to_json(const gnc::SsvAlarm& a) {
           {"value", a.value()},
           {"threshold", a.threshold()},
           {"direction_B", vec(a.direction_B())},
-          {"message", a.message().to_string()}};
+          {"message", text(a.message())}};
 }
 
 nlohmann::json to_json(const gnc::ThermalStatus& s) {
   return {{"event", "thermal"},
           {"t_s", s.header().stamp().t_s()},
           {"tick", s.header().stamp().tick()},
-          {"maneuver_id", s.maneuver_id().to_string()},
+          {"maneuver_id", text(s.maneuver_id())},
           {"sunlit", s.sunlit()},
           {"sun_rate_deg_per_min", s.sun_rate_deg_per_min()},
           {"window_defined", s.window_defined()},
@@ -91,10 +105,10 @@ nlohmann::json to_json(const gnc::ThermalStatus& s) {
 nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
   nlohmann::json j{{"event", "plan"},
                    {"t_s", p.header().stamp().t_s()},
-                   {"plan_id", p.plan_id().to_string()},
-                   {"algorithm", p.algorithm().to_string()},
-                   {"from", p.from_attitude().to_string()},
-                   {"to", p.to_attitude().to_string()},
+                   {"plan_id", text(p.plan_id())},
+                   {"algorithm", text(p.algorithm())},
+                   {"from", text(p.from_attitude())},
+                   {"to", text(p.to_attitude())},
                    {"start_t_s", p.start_t_s()},
                    {"duration_s", p.duration_s()},
                    {"predicted_propellant_kg", p.predicted_propellant_kg()},
@@ -103,7 +117,7 @@ nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
                    {"rate_ssv", p.rate_ssv()},
                    {"max_cone_dwell_min", p.max_cone_dwell_min()},
                    {"dwell_ssv", p.dwell_ssv()},
-                   {"screening", p.screening().to_string()},
+                   {"screening", text(p.screening())},
                    {"samples", p.samples().size()}};
   if (with_samples) {
     nlohmann::json rows = nlohmann::json::array();
@@ -116,23 +130,26 @@ nlohmann::json to_json(const gnc::ManeuverPlan& p, bool with_samples) {
 }
 
 nlohmann::json to_json(const gnc::ServiceHealth& h) {
-  return {{"event", "health"}, {"t_s", h.last_tick_t_s()}, {"service", h.service().to_string()}, {"state", h.state().to_string()},
+  nlohmann::json refusals = nlohmann::json::array();
+  for (const auto& r : h.refusals()) refusals.push_back({{"topic", text(r.topic())}, {"reason", text(r.reason())}, {"count", r.count()}});
+  return {{"event", "health"}, {"t_s", h.last_tick_t_s()}, {"service", text(h.service())}, {"state", text(h.state())},
           {"ticks", h.ticks()}, {"commands_accepted", h.commands_accepted()}, {"commands_rejected", h.commands_rejected()},
           {"errors", h.errors()}, {"deadline_misses", h.deadline_misses()}, {"events_dropped", h.events_dropped()},
-          {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"writer_instances", h.writer_instances()}, {"pid", h.pid()}, {"detail", h.detail().to_string()}};
+          {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"writer_instances", h.writer_instances()}, {"pid", h.pid()}, {"detail", text(h.detail())},
+          {"samples_refused", h.samples_refused()}, {"refusals", refusals}};
 }
 
 nlohmann::json to_json(const gnc::AttitudeState& s) {
   return {{"event", "attitude"}, {"t_s", s.header().stamp().t_s()}, {"tick", s.header().stamp().tick()},
           {"yaw_deg", s.yaw_deg()}, {"pitch_deg", s.pitch_deg()}, {"roll_deg", s.roll_deg()},
-          {"propellant_kg", s.propellant_kg()}, {"mode", s.mode().to_string()}, {"command_id", s.command_id().to_string()},
+          {"propellant_kg", s.propellant_kg()}, {"mode", text(s.mode())}, {"command_id", text(s.command_id())},
           {"attitude_error_deg", s.attitude_error_deg()}};
 }
 
 nlohmann::json to_json(const gnc::AttitudeCommand& c) {
   const auto& q = c.q_B_I();
   return {{"event", "command"}, {"t_s", c.header().stamp().t_s()}, {"tick", c.header().stamp().tick()},
-          {"command_id", c.command_id().to_string()}, {"mode", c.mode() == gnc::COMMAND_MANEUVER ? "MANEUVER" : "HOLD"},
+          {"command_id", text(c.command_id())}, {"mode", c.mode() == gnc::COMMAND_MANEUVER ? "MANEUVER" : "HOLD"},
           {"streaming", c.streaming()}, {"q_B_I", {q.w(), q.x(), q.y(), q.z()}}, {"w_B", vec(c.w_B())},
           {"w_dot_B", vec(c.w_dot_B())}, {"tau_ff_B", vec(c.tau_ff_B())}};
 }
@@ -147,22 +164,22 @@ nlohmann::json to_json(const gnc::EphemerisState& e) {
 }
 
 nlohmann::json to_json(const gnc::GroundCommand& c) {
-  return {{"event", "ground_command"}, {"command_id", c.command_id().to_string()}, {"kind", static_cast<int>(c.kind())},
-          {"from", c.from_attitude().to_string()}, {"to", c.to_attitude().to_string()}, {"algorithm", c.algorithm().to_string()},
-          {"duration_min", c.duration_min()}, {"start", c.start().to_string()}, {"alarm_id", c.alarm_id().to_string()},
+  return {{"event", "ground_command"}, {"command_id", text(c.command_id())}, {"kind", static_cast<int>(c.kind())},
+          {"from", text(c.from_attitude())}, {"to", text(c.to_attitude())}, {"algorithm", text(c.algorithm())},
+          {"duration_min", c.duration_min()}, {"start", text(c.start())}, {"alarm_id", text(c.alarm_id())},
           {"ack_all", c.ack_all()}, {"time_scale", c.time_scale()}};
 }
 
 std::string line(const gnc::CommandAck& a) {
-  std::string out = stamp(a.header().stamp().t_s()) + " ACK    " + a.command_id().to_string() + "  " + ack_state_name(a.state()) +
-                    "  (" + a.header().source().to_string() + ")";
-  if (!a.reason().to_string().empty()) out += ": " + a.reason().to_string();
+  std::string out = stamp(a.header().stamp().t_s()) + " ACK    " + text(a.command_id()) + "  " + ack_state_name(a.state()) +
+                    "  (" + text(a.header().source()) + ")";
+  if (!text(a.reason()).empty()) out += ": " + text(a.reason());
   return out;
 }
 
 std::string line(const gnc::SsvAlarm& a) {
   std::string out = stamp(a.header().stamp().t_s()) + (a.predicted() ? " PREDICTED ALARM " : " ALARM  ") + alarm_state_name(a.state()) +
-                    "  " + a.alarm_id().to_string() + "  SSV " + alarm_kind_name(a.kind()) + ": ";
+                    "  " + text(a.alarm_id()) + "  SSV " + alarm_kind_name(a.kind()) + ": ";
   if (a.kind() == gnc::ALARM_RATE)
     out += "20-min sunlit average " + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) + " deg/min" +
            (a.window_end_t_s() > a.window_start_t_s()
@@ -185,25 +202,26 @@ std::string line(const gnc::ThermalStatus& s) {
 }
 
 std::string line(const gnc::ManeuverPlan& p) {
-  return stamp(p.header().stamp().t_s()) + " PLAN   " + p.plan_id().to_string() + "  " + p.algorithm().to_string() + " " +
-         p.from_attitude().to_string() + " -> " + p.to_attitude().to_string() + "  start " + fmt("%.0f", p.start_t_s()) + " s, " +
+  return stamp(p.header().stamp().t_s()) + " PLAN   " + text(p.plan_id()) + "  " + text(p.algorithm()) + " " +
+         text(p.from_attitude()) + " -> " + text(p.to_attitude()) + "  start " + fmt("%.0f", p.start_t_s()) + " s, " +
          fmt("%.1f", p.duration_s() / 60.0) + " min, propellant " + fmt("%.2f", p.predicted_propellant_kg()) + " kg; " +
-         p.screening().to_string();
+         text(p.screening());
 }
 
 std::string line(const gnc::ServiceHealth& h) {
-  return stamp(h.last_tick_t_s()) + " HEALTH " + h.service().to_string() + "  " + h.state().to_string() + "  ticks " +
+  return stamp(h.last_tick_t_s()) + " HEALTH " + text(h.service()) + "  " + text(h.state()) + "  ticks " +
          std::to_string(h.ticks()) + ", accepted " + std::to_string(h.commands_accepted()) + ", rejected " +
          std::to_string(h.commands_rejected()) + ", errors " + std::to_string(h.errors()) +
          (h.deadline_misses() ? ", deadline misses " + std::to_string(h.deadline_misses()) : "") +
-         (h.events_dropped() ? ", dropped " + std::to_string(h.events_dropped()) : "") + (h.restored() ? ", restored" : "") +
-         (h.detail().to_string().empty() ? "" : "  " + h.detail().to_string());
+         (h.events_dropped() ? ", dropped " + std::to_string(h.events_dropped()) : "") +
+         (h.samples_refused() ? ", refused " + std::to_string(h.samples_refused()) + refusal_summary(h) : "") + (h.restored() ? ", restored" : "") +
+         (text(h.detail()).empty() ? "" : "  " + text(h.detail()));
 }
 
 std::string line(const gnc::AttitudeState& s) {
   return stamp(s.header().stamp().t_s()) + " ATT    ypr " + fmt("%7.2f", s.yaw_deg()) + " " + fmt("%7.2f", s.pitch_deg()) + " " +
          fmt("%7.2f", s.roll_deg()) + " deg  err " + fmt("%.3f", s.attitude_error_deg()) + " deg  propellant " +
-         fmt("%.3f", s.propellant_kg()) + " kg  " + s.mode().to_string() + " " + s.command_id().to_string();
+         fmt("%.3f", s.propellant_kg()) + " kg  " + text(s.mode()) + " " + text(s.command_id());
 }
 
 }  // namespace gnc::ground

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bus/text.hpp"
 #include "gnc_attitude.h"
 #include "gnc_ephemeris.h"
 #include "gnc_ground.h"
@@ -35,5 +36,12 @@ std::string line(const gnc::ManeuverPlan& plan);
 std::string line(const gnc::ServiceHealth& health);
 std::string line(const gnc::AttitudeState& state);
 std::string stamp(double t_s);
+
+// A bounded IDL string as the operator may see it: any bytes, printed escaped (bus::printable) in text and JSON
+// alike, so a forged id neither stops `watch --json` nor writes control sequences to a terminal.
+template <std::size_t N>
+std::string text(const eprosima::fastrtps::fixed_string<N>& s) {
+  return bus::printable(std::string_view(s.c_str(), s.size()));
+}
 
 }  // namespace gnc::ground

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "bus/convert.hpp"
+#include "format.hpp"
 #include "runtime/topology.hpp"
 
 namespace gnc::ground {
@@ -41,8 +42,8 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers, bool commands) : bu
         bus_, bus::kSystemHealth,
         [this](const gnc::ServiceHealth& h, const bus::fdds::SampleInfo& info) {
           events_.post([this, h, key = bus::handle_key(info.publication_handle)] {
-            const bool first = writer_service_.emplace(key, WriterOf{h.service().to_string(), h.pid()}).second;
-            if (first && handlers_.liveliness) handlers_.liveliness(h.service().to_string(), true, h.pid());
+            const bool first = writer_service_.emplace(key, WriterOf{text(h.service()), h.pid()}).second;
+            if (first && handlers_.liveliness) handlers_.liveliness(text(h.service()), true, h.pid());
             if (handlers_.health) handlers_.health(h);
           });
         },

@@ -39,7 +39,8 @@ bus::BusSecurity security_as(const Common& c, const std::string& default_identit
 }
 
 void print(const Common& c, const nlohmann::json& j, const std::string& text) {
-  std::cout << (c.json ? j.dump() : text) << std::endl;
+  // Strings are escaped where they are read (ground::text); replacing what is left is the last line of defence.
+  std::cout << (c.json ? j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) : text) << std::endl;
 }
 
 // Sends one command and follows its acks until the first decision (or a terminal state with --wait).
@@ -58,7 +59,7 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
     const auto s = a.state();
     if (s == gnc::ACK_REJECTED || s == gnc::ACK_FAILED || s == gnc::ACK_ABORTED) {
       result = 1;
-      last_reason = a.reason().to_string();
+      last_reason = ground::text(a.reason());
     } else if (s == gnc::ACK_COMPLETED) {
       result = 0;
     } else if (!wait && (s == gnc::ACK_ACCEPTED || s == gnc::ACK_PLANNING || s == gnc::ACK_PLAN_READY || s == gnc::ACK_EXECUTING)) {

@@ -17,6 +17,7 @@
 #include "bus/convert.hpp"
 #include "runtime/shutdown.hpp"
 #include "bus/topics.hpp"
+#include "format.hpp"
 #include "ground_client.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
 
@@ -36,10 +37,10 @@ nlohmann::json fields_json(const gnc::RendezvousStrategy& s) {
   for (const auto& m : s.maneuvers()) {
     maneuvers.push_back({{"psi_rad", m.psi_rad()}, {"T_mps", m.T_mps()}, {"N_mps", m.N_mps()}, {"W_mps", m.W_mps()}});
   }
-  return {{"request_id", s.request_id().to_string()},
-          {"status", s.status().to_string()},
-          {"reason", s.reason().to_string()},
-          {"method", s.method().to_string()},
+  return {{"request_id", text(s.request_id())},
+          {"status", text(s.status())},
+          {"reason", text(s.reason())},
+          {"method", text(s.method())},
           {"kappa", s.kappa()},
           {"total_dv_mps", s.total_dv_mps()},
           {"max_burn_mps", s.max_burn_mps()},
@@ -52,7 +53,7 @@ nlohmann::json fields_json(const gnc::RendezvousStrategy& s) {
 }
 
 void print_json(const gnc::RendezvousStrategy& s) {
-  const std::string status = s.status().to_string();
+  const std::string status = text(s.status());
   if (status == "OK" && s.result_json().size() > 0) {
     nlohmann::json j = nlohmann::json::parse(s.result_json().to_string(), nullptr, false);
     if (!j.is_discarded()) {
@@ -66,13 +67,13 @@ void print_json(const gnc::RendezvousStrategy& s) {
 }
 
 void print_table(const gnc::RendezvousStrategy& s) {
-  const std::string status = s.status().to_string();
-  std::cout << "Rendezvous strategy " << s.request_id().to_string() << ": " << status << '\n';
+  const std::string status = text(s.status());
+  std::cout << "Rendezvous strategy " << text(s.request_id()) << ": " << status << '\n';
   if (status != "OK") {
-    std::cout << "  reason                    " << s.reason().to_string() << '\n';
+    std::cout << "  reason                    " << text(s.reason()) << '\n';
     return;
   }
-  std::cout << "  method                    " << s.method().to_string() << '\n'
+  std::cout << "  method                    " << text(s.method()) << '\n'
             << "  kappa (J2 factor)         " << s.kappa() << '\n'
             << "  total dv F (seed eq. 3)   " << fixed3(s.total_dv_mps()) << " m/s\n"
             << "  largest burn              " << fixed3(s.max_burn_mps()) << " m/s\n"
@@ -80,7 +81,7 @@ void print_table(const gnc::RendezvousStrategy& s) {
             << "  equation residual         " << s.residual_mps() << " m/s (max row)\n";
   if (s.miss_km() >= 0.0) std::cout << "  propagated miss           " << fixed3(s.miss_km()) << " km\n";
   std::cout << "  computed in               " << fixed3(s.compute_s()) << " s\n";
-  if (s.reason().size() > 0) std::cout << "  note                      " << s.reason().to_string() << '\n';
+  if (s.reason().size() > 0) std::cout << "  note                      " << text(s.reason()) << '\n';
   std::cout << '\n';
   std::printf("%4s %10s %10s %10s %10s %10s\n", "#", "psi (rad)", "T (m/s)", "N (m/s)", "W (m/s)", "|dv| (m/s)");
   int i = 0;

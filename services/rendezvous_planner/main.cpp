@@ -7,9 +7,20 @@ int main(int argc, char** argv) {
                "gnc-rendezvous-planner"};
   runtime::ServiceOptions common;
   runtime::add_service_options(app, common);
+  services::RequestBudget budget;
+  app.add_option("--max-request-points", budget.max_grid_points,
+                 "Grid points one request may ask for (search candidates plus optimum grid); beyond: REJECTED")
+      ->check(CLI::Range(1.0, 1e9))
+      ->capture_default_str();
+  app.add_option("--max-request-cpu-s", budget.sandbox.cpu_s, "CPU seconds one request may use; beyond: FAILED")
+      ->check(CLI::Range(1.0, 86400.0))
+      ->capture_default_str();
+  app.add_option("--max-queued-requests", budget.max_queued, "Requests queued or computing at once; beyond: REJECTED busy")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   return runtime::service_main(app, argc, argv, "gnc-rendezvous-planner", common, [&](bus::Bus& bus, const config::IssConfig&) {
     runtime::ServiceRuntime rt(bus, "gnc-rendezvous-planner", common);
-    services::RendezvousPlannerService service(rt);
+    services::RendezvousPlannerService service(rt, budget);
     return service.run();
   });
 }

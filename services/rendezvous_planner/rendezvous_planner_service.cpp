@@ -1,6 +1,7 @@
 #include "rendezvous_planner_service.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -9,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bus/convert.hpp"
+#include "bus/text.hpp"
+#include "runtime/shutdown.hpp"
 #include "rendezvous/case_file.hpp"
 #include "rendezvous/case_planner.hpp"
 
@@ -133,7 +136,8 @@ gnc::RendezvousStrategy plan_request(const gnc::RendezvousRequest& request) {
   return s;
 }
 
-RendezvousPlannerService::RendezvousPlannerService(runtime::ServiceRuntime& rt) : rt_(rt) {
+RendezvousPlannerService::RendezvousPlannerService(runtime::ServiceRuntime& rt, RequestBudget budget)
+    : rt_(rt), budget_(budget) {
   if (const auto& saved = rt_.restored_state()) {
     try {
       seen_requests_ = persist::CommandDedupe::from_json(saved->at("seen_requests"));
@@ -157,14 +161,51 @@ RendezvousPlannerService::~RendezvousPlannerService() {
   if (worker_.joinable()) worker_.join();
 }
 
+std::string RendezvousPlannerService::admission_refusal(const gnc::RendezvousRequest& r) {
+  const std::string id = r.request_id().to_string();
+  if (id.empty()) return "request_id is empty";
+  if (!bus::valid_utf8(id)) return "request_id is not UTF-8";
+  {
+    std::lock_guard lock(mutex_);
+    const std::size_t in_hand = pending_.size() + (busy_with_.empty() ? 0 : 1);
+    if (in_hand >= budget_.max_queued)
+      return "busy: " + std::to_string(in_hand) + " requests queued or computing (limit " + std::to_string(budget_.max_queued) +
+             "); send it again later";
+  }
+  // The budget is checked on the case's windows before any grid is built; a case that does not even parse is
+  // queued, and its computation answers REJECTED with the parser's reason.
+  try {
+    const auto c = rdv::parse_case(nlohmann::json::parse(r.case_json().to_string()), "case_json");
+    const double points = rdv::grid_point_count(c);
+    if (points > budget_.max_grid_points) {
+      char text[160];
+      std::snprintf(text, sizeof text, "the case asks for %.3g grid points, more than the budget of %.0f per request",
+                    points, budget_.max_grid_points);
+      return text;
+    }
+  } catch (const std::exception&) {
+  }
+  return "";
+}
+
+void RendezvousPlannerService::reject(const gnc::RendezvousRequest& r, const std::string& reason) {
+  gnc::RendezvousStrategy s;
+  s.request_id(r.request_id());
+  s.status("REJECTED");
+  s.reason(one_line(reason));
+  s.miss_km(-1.0);
+  on_result(s);
+}
+
 void RendezvousPlannerService::on_request(const gnc::RendezvousRequest& r) {
   ++rt_.counters().samples_in;
-  const std::string id = r.request_id().to_string();
-  if (id.empty()) {
-    ++rt_.counters().commands_rejected;
-    rt_.log().warn("request without request_id ignored");
+  if (const std::string why = admission_refusal(r); !why.empty()) {
+    // Not remembered: a busy or malformed request may come again once it can be served.
+    rt_.refusals().count(bus::kRendezvousRequest.name, why.rfind("busy", 0) == 0 ? "busy" : why.substr(0, 48));
+    reject(r, why);
     return;
   }
+  const std::string id = r.request_id().to_string();
   if (!seen_requests_.first_time(id)) return;  // a repeat: its strategy is on the durable topic
   rt_.checkpoint({{"seen_requests", seen_requests_.to_json()}});
   rt_.log().info("request " + id + " (" + std::to_string(r.case_json().size()) + " bytes of case)");
@@ -176,6 +217,10 @@ void RendezvousPlannerService::on_request(const gnc::RendezvousRequest& r) {
 }
 
 void RendezvousPlannerService::worker_loop() {
+  const auto cancelled = [this] {
+    std::lock_guard lock(mutex_);
+    return stopping_ || runtime::shutdown_requested();
+  };
   for (;;) {
     gnc::RendezvousRequest request;
     {
@@ -186,11 +231,21 @@ void RendezvousPlannerService::worker_loop() {
       pending_.pop_front();
       busy_with_ = request.request_id().to_string();
     }
-    gnc::RendezvousStrategy s = plan_request(request);
+    const SandboxResult run = run_sandboxed(request, plan_request, budget_.sandbox, cancelled);
+    gnc::RendezvousStrategy s = run.strategy;
+    if (run.outcome != SandboxResult::Outcome::kDone) {
+      s = gnc::RendezvousStrategy();
+      s.request_id(request.request_id());
+      s.status("FAILED");
+      s.reason(one_line(run.reason));
+      s.miss_km(-1.0);
+      s.compute_s(run.cpu_s);
+    }
     {
       std::lock_guard lock(mutex_);
       busy_with_.clear();
     }
+    if (run.outcome == SandboxResult::Outcome::kCancelled) return;  // shutting down: nothing more is published
     rt_.post([this, s] { on_result(s); });
   }
 }

@@ -147,6 +147,13 @@ class Writer : private fdds::DataWriterListener {
     }
     return true;
   }
+  // Blocks until every matched reliable reader acknowledged every sample written so far (false on timeout): a
+  // writer that must not overwrite unacknowledged samples in its KEEP_LAST history paces itself with this.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(timeout.count() / 1000),
+                                     static_cast<std::uint32_t>((timeout.count() % 1000) * 1000000));
+    return writer_->wait_for_acknowledgments(d) == ReturnCode::RETCODE_OK;
+  }
   std::uint64_t written() const { return written_; }
   std::uint64_t failed() const { return failed_; }
   const std::string& topic_name() const { return name_; }
@@ -171,12 +178,24 @@ class Writer : private fdds::DataWriterListener {
   std::uint64_t written_ = 0, failed_ = 0;
 };
 
+// An opaque 64-bit key of a writer (FNV-1a of the 16 bytes of its GUID, as a publication handle carries it): what
+// SampleInfo::publication_handle and a liveliness change's last_publication_handle both reduce to.
+inline std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < 16; ++i) {
+    h ^= static_cast<std::uint8_t>(handle.value[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 // Liveliness of the writers a reader is matched with (DESIGN §2: the ground sees a dead service in ~1 s).
 struct LivelinessChange {
   int alive_count;
   int not_alive_count;
   int alive_count_change;
   std::string last_writer;  // key of the writer whose liveliness changed (matches handle_key of SampleInfo)
+  std::uint64_t last_writer_key;  // the same writer as writer_key()
 };
 
 // A printable key of a writer's instance handle, to relate liveliness changes to samples.
@@ -238,7 +257,8 @@ class Reader : private fdds::DataReaderListener {
   }
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
     if (on_liveliness_)
-      on_liveliness_({status.alive_count, status.not_alive_count, status.alive_count_change, handle_key(status.last_publication_handle)});
+      on_liveliness_({status.alive_count, status.not_alive_count, status.alive_count_change,
+                      handle_key(status.last_publication_handle), writer_key(status.last_publication_handle)});
   }
   Bus& bus_;
   std::string name_;

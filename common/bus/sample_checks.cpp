@@ -158,38 +158,36 @@ Refusal check_command(const gnc::GroundCommand& c) {
   if (!valid_utf8(c.from_attitude()) || !valid_utf8(c.to_attitude()) || !valid_utf8(c.alarm_id()) ||
       !valid_utf8(c.algorithm()) || !valid_utf8(c.start()))
     return "a text field is not UTF-8";
-  if (!finite(c.duration_min()) || !finite(c.time_scale())) return "a number is not finite";
+  if (!finite(c.duration_min())) return "duration is not a finite number";
+  if (!finite(c.time_scale())) return "time scale is not a finite number";
   return std::nullopt;
 }
 
-std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the 16 bytes of the GUID
-  for (std::size_t i = 0; i < 16; ++i) {
-    h ^= static_cast<std::uint8_t>(handle.value[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 Refusal TickOrder::admit(std::uint64_t writer_key, std::uint64_t tick) {
-  if (!newest_ || tick == *newest_) {
+  const auto admitted = [&] {
     newest_ = tick;
+    owner_ = writer_key;
+    owner_lost_ = false;
+    refused_jump_.reset();
+    return Refusal{};
+  };
+  if (!newest_) return admitted();
+  if (tick == *newest_) {
+    if (writer_key != owner_ && owner_lost_) owner_ = writer_key, owner_lost_ = false;  // a restarted writer repeats
     return std::nullopt;
   }
   if (tick < *newest_) return "tick went backwards";
-  if (tick - *newest_ <= max_step_ticks_) {
-    newest_ = tick;
-    refused_jump_.reset();
-    return std::nullopt;
-  }
-  if (refused_jump_ && refused_jump_->writer_key == writer_key && tick > refused_jump_->tick &&
-      tick - refused_jump_->tick <= max_step_ticks_) {
-    newest_ = tick;  // the jump is confirmed by its successor: the stream moved on
-    refused_jump_.reset();
-    return std::nullopt;
-  }
-  refused_jump_ = Jump{writer_key, tick};
+  if (tick - *newest_ <= max_step_ticks_) return admitted();
+  const bool may_resync = writer_key == owner_ || owner_lost_;
+  if (may_resync && refused_jump_ && refused_jump_->writer_key == writer_key && tick > refused_jump_->tick &&
+      tick - refused_jump_->tick <= max_step_ticks_)
+    return admitted();  // the jump is confirmed by its successor: the stream moved on
+  if (may_resync) refused_jump_ = Jump{writer_key, tick};
   return "tick jumped ahead";
+}
+
+void TickOrder::release(std::uint64_t writer_key) {
+  if (newest_ && writer_key == owner_) owner_lost_ = true;
 }
 
 }  // namespace gnc::bus

@@ -12,8 +12,6 @@
 #include <string_view>
 #include <type_traits>
 
-#include <fastdds/rtps/common/InstanceHandle.h>
-
 #include "bus/text.hpp"
 #include "gnc_attitude.h"
 #include "gnc_ephemeris.h"
@@ -47,27 +45,29 @@ template <typename T>
 constexpr bool is_tick_stream = std::is_same_v<T, gnc::EphemerisState> || std::is_same_v<T, gnc::AttitudeCommand> ||
                                 std::is_same_v<T, gnc::AttitudeState> || std::is_same_v<T, gnc::ThermalStatus>;
 
-// An opaque key of the writer of a sample (its DDS publication handle, i.e. the writer's GUID), as TickOrder and
-// the liveliness status name it.
-std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& publication_handle);
-
 // The order of one tick stream as a consumer follows it (ephemeris/state, attitude/command, attitude/state,
 // thermal/status), whoever writes it: ticks never go backwards (the newest may come again: a restarted clock
 // publishes its last tick again, a restarted peer answers again) and never jump more than `max_step_ticks` control
 // periods ahead. One sample out of line never moves the stream; a refused jump followed by its successor from the
 // same writer is a stream that really moved on (samples lost to a full history, a clock restarted far ahead), and
-// that successor is admitted. Writers are told apart by an opaque key (the DDS publication handle's hash).
+// that successor is admitted -- if that writer owns the stream (wrote its newest tick) or the owner was lost
+// (release()): another writer, buggy or hostile, can never drag the stream away from a live owner by repeating a
+// jump. Writers are told apart by an opaque key (bus::writer_key of the DDS publication handle).
 class TickOrder {
  public:
   explicit TickOrder(std::uint64_t max_step_ticks = 10) : max_step_ticks_(max_step_ticks) {}
 
   // Admits the sample and remembers its tick, or refuses it with the reason.
   Refusal admit(std::uint64_t writer_key, std::uint64_t tick);
+  // The writer's liveliness was lost (it died, hung or left): if it owned the stream, another may resynchronise it.
+  void release(std::uint64_t writer_key);
   std::optional<std::uint64_t> newest() const { return newest_; }
 
  private:
   std::uint64_t max_step_ticks_;
   std::optional<std::uint64_t> newest_;
+  std::uint64_t owner_ = 0;  // the writer of newest_
+  bool owner_lost_ = false;
   struct Jump {
     std::uint64_t writer_key;
     std::uint64_t tick;

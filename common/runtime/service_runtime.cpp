@@ -91,11 +91,14 @@ void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
   // Another service's kind is its business; a kind nobody knows is answered by every receiver.
   if (known_kind && !command_kinds_.count(c.kind())) return;
   const std::string id = c.command_id().to_string();
-  if (const auto why = bus::check_command(c)) {
-    // Answered every time (no de-duplication: an empty or non-UTF-8 id is not an identity to remember).
+  const auto why = bus::check_command(c);
+  const auto refuse = [&](std::string_view reason) {
     ++counters_.commands_rejected;
-    refusals_.count(bus::kGroundCommand.name, *why);
-    ack(id, gnc::ACK_REJECTED, std::string(*why));
+    refusals_.count(bus::kGroundCommand.name, reason);
+    ack(id, gnc::ACK_REJECTED, std::string(reason));
+  };
+  if (why && (id.empty() || !bus::valid_utf8(id))) {
+    refuse(*why);  // answered every time: an empty or non-UTF-8 id is not an identity to remember
     return;
   }
   if (!seen_.first_time(id)) {
@@ -105,6 +108,11 @@ void ServiceRuntime::on_ground_command(const gnc::GroundCommand& c) {
   }
   seen_text_.clear();  // changed: dumped again by the next save
   ack(id, gnc::ACK_RECEIVED);
+  if (why) {
+    refuse(*why);
+    save();
+    return;
+  }
   try {
     command_handler_(c);
   } catch (const std::exception& e) {

@@ -46,6 +46,8 @@ class ServiceRuntime {
 
   // Input samples refused (sample checks, tick order, a handler that threw), by topic and reason.
   RefusalCounts& refusals() { return refusals_; }
+  // The clock master says its control rate (the others learn it from ephemeris/state): see SampleGate.
+  void set_control_rate_hz(double rate_hz) { control_rate_hz_->store(rate_hz); }
 
   // Endpoints. Each must be declared for this service in the topology file (else TopologyError). Reader
   // callbacks run on the logic thread, in arrival order, and see only samples their gate admitted (sample_gate.hpp);
@@ -63,9 +65,11 @@ class ServiceRuntime {
   std::unique_ptr<bus::Reader<T, PubSubType>> reader(const bus::TopicSpec& spec, std::function<void(const T&)> on_sample,
                                                      std::function<void(const bus::LivelinessChange&)> on_liveliness = {}) {
     declare(spec, true);
-    typename bus::Reader<T, PubSubType>::OnLiveliness live;
-    if (on_liveliness) live = [this, f = std::move(on_liveliness)](const bus::LivelinessChange& c) { post([f, c] { f(c); }); };
-    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name));
+    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name), control_rate_hz_);
+    typename bus::Reader<T, PubSubType>::OnLiveliness live = [this, gate, f = std::move(on_liveliness)](const bus::LivelinessChange& c) {
+      gate->on_liveliness(c.alive_count_change, c.last_writer_key);
+      if (f) post([f, c] { f(c); });
+    };
     auto r = std::make_unique<bus::Reader<T, PubSubType>>(
         bus_, spec,
         [this, gate, f = std::move(on_sample)](const T& s, const auto& info) {
@@ -88,7 +92,7 @@ class ServiceRuntime {
       bool posted = false;
     };
     auto box = std::make_shared<Mailbox>();
-    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name));
+    auto gate = std::make_shared<SampleGate<T>>(refusals_, log_, std::string(spec.name), control_rate_hz_);
     auto drain = [this, box, gate, f = std::move(on_sample)] {
       std::optional<T> sample;
       {
@@ -98,6 +102,7 @@ class ServiceRuntime {
       }
       if (sample) contained(*gate, [&] { f(*sample); });
     };
+    const auto live = [gate](const bus::LivelinessChange& c) { gate->on_liveliness(c.alive_count_change, c.last_writer_key); };
     auto r = std::make_unique<bus::Reader<T, PubSubType>>(bus_, spec, [this, box, gate, drain](const T& s, const auto& info) {
       T checked = s;
       if (!gate->admit(checked, info)) return;  // checked before the mailbox: a refused sample supersedes nothing
@@ -112,7 +117,7 @@ class ServiceRuntime {
         std::lock_guard lock(box->mutex);
         box->posted = false;  // refused: the next sample tries again
       }
-    });
+    }, live);
     deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
     return r;
   }
@@ -174,6 +179,7 @@ class ServiceRuntime {
   EventQueue events_;
   HealthCounters counters_;
   RefusalCounts refusals_;
+  SharedControlRate control_rate_hz_ = std::make_shared<std::atomic<double>>(0.0);
   std::unique_ptr<HealthReporter> health_;
   double t_s_ = 0.0;
 

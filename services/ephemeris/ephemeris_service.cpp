@@ -14,6 +14,7 @@ bus::ScenarioGeometry scenario_from(const config::IssConfig& config, const Ephem
 
 EphemerisService::EphemerisService(runtime::ServiceRuntime& rt, const config::IssConfig& config, const EphemerisOptions& options)
     : rt_(rt), options_(options), scenario_(scenario_from(config, options)), model_(bus::make_ephemeris_model(config.orbit, scenario_)) {
+  rt_.set_control_rate_hz(options_.rate_hz);  // the answers' time stamps are checked against it
   const auto& lockstep = rt_.topology();
   // Pipelining: the ephemeris does not depend on the attitude, so the clock may run `pipeline_ticks` ahead of the
   // last answered tick. Every peer still consumes tick k and the command of tick k in order, so the run is the

@@ -3,6 +3,8 @@
 // Exit codes: 0 success (COMPLETED, or ACCEPTED without --wait), 1 REJECTED/FAILED/ABORTED, 2 bad usage,
 // 3 timeout or nobody listening.
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -250,7 +252,17 @@ int main(int argc, char** argv) {
 
   auto* ts = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
   add_common(ts);
-  ts->add_option("scale", scale, "0 = lockstep, 1 = real time, S = accelerated")->required();
+  ts->add_option("scale", scale, "0 = lockstep, 1 = real time, S = accelerated (0 or within [0.01, 10000])")
+      ->required()
+      ->check([](const std::string& text) -> std::string {
+        // CLI11 would read '' as 0 (lockstep): a time scale must be written out, finite, and one the clock takes.
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+          return "time scale '" + text + "' is not a finite number";
+        if (!(v == 0.0 || (v >= 0.01 && v <= 10000.0))) return "time scale must be 0 (lockstep) or within [0.01, 10000]";
+        return "";
+      });
   ts->add_option("--id", id, "Command id");
 
   WatchOptions w;

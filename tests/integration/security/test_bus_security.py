@@ -20,6 +20,18 @@ advances 60 s of sim time within 30 s wall (ephemeris, actuator, thermal monitor
 and commands with the newcomer), and the new process's health reaches the viewer with its ticks counting. The
 first sim second after each start is timed: discovery plus authentication of the whole graph.
 
+fuzz: an authorised but hostile peer (a test-only identity, tests/tools/forger_identity.json, in a test PKI of its
+own, permitted to write the services' input topics) sends --count forged samples (default 10 000) on each of
+ephemeris/state, attitude/command, attitude/state, thermal/status and plan/maneuver (NaN and infinite fields, tick
+2^63, ticks going backwards or jumping ahead, non-unit and NaN quaternions, non-UTF-8 strings, time off its tick by
+1e6 s, negative time), then 2000 malformed ground commands through the wire type. Every forged sample is counted
+on the health of every service that reads its topic (at least 90 %: a saturated KEEP_LAST reader may overwrite a
+few before taking them; never more: that would be a real sample refused), no
+service exits or restarts, the lockstep clock times out on at most one tick, the vehicle holds within 0.5 deg;
+every ground command with an id is answered by a terminal ack within 2 s wall (REJECTED with a reason, none
+ACCEPTED), every empty-id command is answered REJECTED, and `watch --json` survives the non-UTF-8 ids and shows them
+escaped.
+
 insecure: `gnc-launch --insecure` runs the whole graph (services and the liveliness monitor) without DDS-Security:
 it flies, every service says "INSECURE bus" in its health, and a secured viewer cannot see it (the two worlds do
 not mix).
@@ -39,7 +51,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "graph"))
 import test_graph as g  # noqa: E402
 
-g.DOMAINS.update({"outsiders": 87, "restarts": 88, "insecure": 89})
+g.DOMAINS.update({"outsiders": 87, "restarts": 88, "insecure": 89, "fuzz": 90})
 FLIGHT_SERVICES = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
 WATCHDOG_S = 280
 
@@ -162,8 +174,104 @@ def case_insecure(c):
     c.stop_graph()
 
 
-CASES = {"outsiders": case_outsiders, "restarts": case_restarts, "insecure": case_insecure}
+# The services that read each forged topic (deploy/graph/topology.json): each must count every forged sample.
+def readers_of(repo, topic):
+    with open(os.path.join(repo, "deploy", "graph", "topology.json")) as f:
+        topo = json.load(f)
+    return sorted(name for name, p in topo["participants"].items() if topic in p["reads"] and name != "gnc-ground")
+
+
+def refusals_by_topic(health):
+    """{service: {topic: refused}} from one round of health samples (the newest sample of each service)."""
+    out = {}
+    for h in health:
+        per_topic = {}
+        for r in h.get("refusals", []):
+            per_topic[r["topic"]] = per_topic.get(r["topic"], 0) + r["count"]
+        out[h["service"]] = per_topic
+    return out
+
+
+def case_fuzz(c):
+    count = FUZZ_COUNT
+    pki = os.path.join(c.tmp, "pki")
+    env = dict(c.env, GNC_PKI_EXTRA=os.path.join(c.repo, "tests", "tools", "forger_identity.json"))
+    subprocess.run([os.path.join(c.repo, "deploy", "security", "make-pki.sh"), pki], check=True, capture_output=True,
+                   env=env, timeout=180)
+    c.env["GNC_PKI_DIR"] = pki          # the launcher, every service, gnc-ground and the forger use the test PKI
+    w = c.watch()
+    pids0 = c.start_graph()
+    w.wait_sim_time(20.0, 90)
+    forger = os.path.join(c.bin_dir, "gnc-test-forger")
+    dom = ["--domain", str(c.domain)]
+    base = refusals_by_topic(c.health_samples())
+    g.check(all(not v for v in base.values()), f"samples were refused before the forger started: {base}")
+    gaps0 = sum("unanswered" in l for l in c.service_log("ephemeris").splitlines())
+
+    t0 = time.monotonic()
+    p = subprocess.run([forger, "samples", *dom, "--count", str(count), "--rate-hz", "5000"], capture_output=True,
+                       text=True, env=c.env, timeout=WATCHDOG_S)
+    g.log(f"forged samples: exit {p.returncode} in {time.monotonic() - t0:.0f} s; {p.stderr.strip()[-300:]}")
+    g.check(p.returncode == 0, f"the forger failed: {p.stderr[-500:]}")
+    summary = json.loads(p.stdout.strip().splitlines()[-1])
+    g.check(summary["clock_seen"], "the forger never saw the clock")
+    written = {t["topic"]: t["written"] for t in summary["topics"]}
+    for t in summary["topics"]:
+        g.check(t["matched"] and t["unacknowledged_batches"] == 0 and t["written"] == count,
+                f"forged {t['topic']} not all delivered: {t}")
+
+    # Every forged sample a reader takes is refused and counted. A KEEP_LAST reader history can still overwrite a
+    # few before the listener takes them when both cores are saturated (they never reach a model either): at least
+    # 90 % must be counted, and never more than were forged -- one more would be a real sample refused.
+    def counted():
+        now = refusals_by_topic(c.health_samples())
+        return now if all(now.get(svc, {}).get(topic, 0) >= n for topic, n in written.items()
+                          for svc in readers_of(c.repo, topic)) else None
+    try:
+        now = c.wait_for("every forged sample counted on health", counted, 30)
+    except AssertionError:
+        now = refusals_by_topic(c.health_samples())
+    for topic, n in written.items():
+        for svc in readers_of(c.repo, topic):
+            got = now.get(svc, {}).get(topic, 0)
+            g.log(f"{svc}: {got} of {n} forged {topic} samples refused")
+            g.check(0.9 * n <= got <= n, f"{svc} counted {got} refusals of {topic}, {n} forged samples were sent")
+    gaps = sum("unanswered" in l for l in c.service_log("ephemeris").splitlines()) - gaps0
+    g.check(gaps <= 1, f"the lockstep clock timed out on {gaps} ticks during the fuzz (at most one allowed)")
+
+    # Malformed ground commands through the wire type.
+    t0 = time.monotonic()
+    p = subprocess.run([forger, "commands", *dom, "--count", "2000", "--rate-hz", "200", "--ack-wait-s", "3"],
+                       capture_output=True, text=True, env=c.env, timeout=WATCHDOG_S)
+    g.check(p.returncode == 0, f"the command forger failed: {p.stderr[-500:]}")
+    cmds = json.loads(p.stdout.strip().splitlines()[-1])
+    g.log(f"ground fuzz in {time.monotonic() - t0:.0f} s: {cmds['tracked']} tracked, {cmds['terminal']} terminal, "
+          f"{cmds['terminal_within_2s']} within 2 s (worst {cmds['worst_s']:.3f} s), empty ids {cmds['empty_id_sent']} "
+          f"sent / {cmds['empty_id_rejections']} rejected; reasons: {list(cmds['reasons'])[:12]}")
+    g.check(cmds["terminal_within_2s"] == cmds["tracked"] == cmds["sent"] - cmds["empty_id_sent"],
+            f"ground commands without a terminal ack within 2 s: {cmds['missing']}")
+    g.check(cmds["empty_id_rejections"] >= cmds["empty_id_sent"] > 0,
+            f"{cmds['empty_id_sent']} empty-id commands, {cmds['empty_id_rejections']} REJECTED acks")
+    accepted = [e["command_id"] for e in w.events("ack") if e["command_id"].startswith("fz-") and e["state"] == "ACCEPTED"]
+    g.check(not accepted, f"forged commands were ACCEPTED: {accepted[:5]}")
+    g.check(w.proc.poll() is None, "the watch died during the ground fuzz")
+    escaped = [e["command_id"] for e in w.events("ack") if "\\xFF" in e["command_id"]]
+    g.check(escaped, "the watch shows no non-UTF-8 command id escaped (\\xFF)")
+
+    # Nobody died, the vehicle never moved, and the operator still commands.
+    pids1 = c.pids()
+    g.check(all(pids1[n] == pids0[n] for n in pids0), f"a service restarted during the fuzz: {pids0} -> {pids1}")
+    g.check("restart" not in c.launcher_output().lower(), "the launcher restarted a service during the fuzz")
+    worst = max(e["attitude_error_deg"] for e in w.events("attitude"))
+    g.check(worst <= 0.5, f"the vehicle left its hold during the fuzz: tracking error {worst:.3f} deg")
+    rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)
+    g.check(rc == 0, f"the operator's hold after the fuzz exited {rc}: {out}")
+    c.stop_graph()
+
+
+FUZZ_COUNT = int(os.environ.get("GNC_FUZZ_COUNT", "10000"))
+CASES = {"outsiders": case_outsiders, "restarts": case_restarts, "insecure": case_insecure, "fuzz": case_fuzz}
 
 
 if __name__ == "__main__":
-    g.run_case(CASES, lambda case: WATCHDOG_S, __doc__)
+    g.run_case(CASES, lambda case: 570 if case == "fuzz" else WATCHDOG_S, __doc__)

@@ -217,4 +217,104 @@ TEST(TickOrder, ForgedJumpNeverMovesTheStreamAConfirmedOneDoes) {
   EXPECT_EQ(order.newest(), 901u);
 }
 
+TEST(TickOrder, AWriterThatDoesNotOwnTheStreamCannotDragItAwayByRepeatingAJump) {
+  TickOrder order(10);
+  ASSERT_EQ(order.admit(1, 100), std::nullopt);
+  EXPECT_EQ(order.admit(2, 1100), "tick jumped ahead");
+  EXPECT_EQ(order.admit(2, 1101), "tick jumped ahead") << "writer 2 does not own the stream";
+  EXPECT_EQ(order.admit(2, 1102), "tick jumped ahead");
+  EXPECT_EQ(order.admit(1, 101), std::nullopt);
+  EXPECT_EQ(order.newest(), 101u);
+}
+
+TEST(TickOrder, AReplacementResynchronisesOnceTheOwnerIsLost) {
+  // A restarted thermal monitor: its predecessor answered 100, the clock ran on without it (an optional peer).
+  TickOrder order(10);
+  ASSERT_EQ(order.admit(1, 100), std::nullopt);
+  EXPECT_EQ(order.admit(2, 1100), "tick jumped ahead");
+  EXPECT_EQ(order.admit(2, 1101), "tick jumped ahead") << "the predecessor is still alive as far as we know";
+  order.release(3);  // some other writer lost: changes nothing
+  EXPECT_EQ(order.admit(2, 1102), "tick jumped ahead");
+  order.release(1);  // the predecessor's liveliness lost
+  EXPECT_EQ(order.admit(2, 1103), "tick jumped ahead");
+  EXPECT_EQ(order.admit(2, 1104), std::nullopt) << "confirmed by its successor, the owner being gone";
+  EXPECT_EQ(order.admit(1, 105), "tick went backwards");
+  EXPECT_EQ(order.newest(), 1104u);
+}
+
+TEST(TickOrder, ARestartedWriterRepeatingTheNewestTickTakesTheStreamOver) {
+  TickOrder order(10);
+  ASSERT_EQ(order.admit(1, 100), std::nullopt);
+  order.release(1);
+  EXPECT_EQ(order.admit(2, 100), std::nullopt);  // a restarted clock publishes its last tick again
+  EXPECT_EQ(order.admit(2, 5000), "tick jumped ahead");
+  EXPECT_EQ(order.admit(2, 5001), std::nullopt) << "writer 2 owns the stream now";
+}
+
+TEST(GroundCommandChecks, EveryMalformedFieldHasItsReason) {
+  gnc::GroundCommand c;
+  c.command_id("man-1");
+  c.kind(gnc::GROUND_MANEUVER);
+  c.to_attitude("-XVV");
+  c.algorithm("eigenaxis");
+  c.start("now");
+  c.duration_min(10.0);
+  EXPECT_EQ(gnc::bus::check_command(c), std::nullopt);
+  auto bad = c;
+  bad.command_id("");
+  EXPECT_EQ(gnc::bus::check_command(bad), "command id is empty");
+  bad = c;
+  bad.command_id("id-\xC0\xAF");  // an overlong '/'
+  EXPECT_EQ(gnc::bus::check_command(bad), "command id is not UTF-8");
+  bad = c;
+  bad.kind(static_cast<gnc::GroundCommandKind>(77));
+  EXPECT_EQ(gnc::bus::check_command(bad), "unknown command kind");
+  bad = c;
+  bad.to_attitude("ypr:\xFF,0,0");
+  EXPECT_EQ(gnc::bus::check_command(bad), "a text field is not UTF-8");
+  bad = c;
+  bad.time_scale(kNaN);
+  EXPECT_EQ(gnc::bus::check_command(bad), "time scale is not a finite number");
+  bad = c;
+  bad.duration_min(-kInf);
+  EXPECT_EQ(gnc::bus::check_command(bad), "duration is not a finite number");
+}
+
+TEST(PlanChecks, PlanSamplesMustBeUnitAndInTimeOrder) {
+  gnc::ManeuverPlan p;
+  p.header(header(100.0, 1000));
+  p.plan_id("man-1");
+  p.algorithm("opm");
+  p.start_t_s(120.0);
+  p.duration_s(600.0);
+  std::vector<gnc::PlanSample> rows(3);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].t_s(120.0 + 300.0 * double(i));
+    rows[i].q_B_I(quat(1.0, 0.0, 0.0, 0.0));
+  }
+  p.samples(rows);
+  EXPECT_EQ(check(p), std::nullopt);
+  auto bad = p;
+  bad.samples()[2].t_s(120.0);
+  EXPECT_EQ(check(bad), "plan samples not in time order");
+  bad = p;
+  bad.samples()[1].q_B_I(quat(0.0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(check(bad), "quaternion not unit");
+  bad = p;
+  bad.duration_s(kNaN);
+  EXPECT_EQ(check(bad), "duration out of range");
+  bad = p;
+  bad.plan_id("");
+  EXPECT_EQ(check(bad), "plan id empty");
+}
+
+TEST(Printable, AnyBytesBecomeEscapedUtf8AndTextStaysAsItIs) {
+  using gnc::bus::printable;
+  EXPECT_EQ(printable("man-42 \xC3\xA9t\xC3\xA9"), "man-42 \xC3\xA9t\xC3\xA9");  // UTF-8 text unchanged
+  EXPECT_EQ(printable(std::string("a\xFF" "b")), "a\\xFFb");
+  EXPECT_EQ(printable("\x1B[2J"), "\\x1B[2J") << "a terminal control sequence is shown, not obeyed";
+  EXPECT_EQ(printable(std::string("\xE2\x82")), "\\xE2\\x82") << "a truncated sequence is two bytes escaped";
+  EXPECT_TRUE(valid_utf8(printable(std::string("\xC0\xAF\xED\xA0\x80\xF4\x90\x80\x80"))));
+}
+
 }  // namespace

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""gnc-rendezvous-planner under requests that would run away (docs/security.md, "Rendezvous requests").
+
+The planner runs with --max-request-cpu-s 3 --max-queued-requests 2 on a private domain, secured:
+1. a case whose search windows ask for 3.3 M grid points (100 windows of 46 revolutions at 0.5 deg) is REJECTED
+   at once with the budget in the reason -- no grid is built;
+2. a heavy search (ATV case 2 at a 0.526-deg grid: ~1.2e8 combinations, ~10 s of CPU here) is FAILED with the
+   CPU-time cap in the reason, within a few seconds;
+3. three heavy requests at once: the third finds one computing and one queued and is REJECTED "busy";
+4. SIGTERM while a heavy request computes: the planner exits 0 within 5 s and leaves no computation behind;
+   a request sent after the busy/failed ones (case 2 as given) is still answered OK before that.
+Usage: test_rendezvous_budgets.py --planner EXE --ground EXE --data DIR --domain N
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def case_file(tmp, name, case):
+    path = os.path.join(tmp, name)
+    with open(path, "w") as f:
+        json.dump(case, f)
+    return path
+
+
+def reply(p_out):
+    lines = [l for l in p_out.strip().splitlines() if l.startswith("{")]
+    return json.loads(lines[-1]) if lines else {}
+
+
+def children_of(pid):
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as f:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        out.append(int(d))
+            except (OSError, ValueError, IndexError):
+                pass
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--planner", required=True)
+    ap.add_argument("--ground", required=True)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--domain", type=int, default=94)
+    a = ap.parse_args()
+    failures = []
+    with open(os.path.join(a.data, "atv_case2_coplanar.json")) as f:
+        case2 = json.load(f)
+    tmp = tempfile.mkdtemp(prefix="gnc-rdv-budgets-")
+    # 100 windows of 46 revolutions x 721 points (0.5 deg): 3.3 M points, within the 16-KB request
+    huge = {k: v for k, v in case2.items() if k not in ("seed", "optimum", "propagation", "split")}
+    huge["search"] = {"grid_step_deg": 0.5, "windows": [
+        {"rev_first": 1, "rev_last": 46, "u_from_deg": 0, "u_to_deg": 360, "components": "T"}] * 100}
+    heavy = {k: v for k, v in case2.items() if k not in ("optimum", "propagation", "split")}
+    heavy["search"] = dict(case2["search"], grid_step_deg=0.526)
+    huge_path, heavy_path = case_file(tmp, "huge.json", huge), case_file(tmp, "heavy.json", heavy)
+    ok_path = os.path.join(a.data, "atv_case2_coplanar.json")
+    ground = [a.ground, "rendezvous", "--domain", str(a.domain), "--timeout-s", "60", "--json"]
+
+    planner = subprocess.Popen([a.planner, "--domain", str(a.domain), "--max-request-cpu-s", "3",
+                                "--max-queued-requests", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, start_new_session=True)
+    try:
+        # 1. the point budget
+        t0 = time.monotonic()
+        p = subprocess.run(ground + ["--case", huge_path], capture_output=True, text=True, timeout=90)
+        r = reply(p.stdout)
+        print(f"3.3 M points: exit {p.returncode} in {time.monotonic() - t0:.1f} s: {r.get('status')}: {r.get('reason')}")
+        if p.returncode != 1 or r.get("status") != "REJECTED" or "budget" not in r.get("reason", ""):
+            failures.append(f"the point budget did not reject the huge case: {p.stdout} {p.stderr}")
+        # 2. the CPU-time cap
+        t0 = time.monotonic()
+        p = subprocess.run(ground + ["--case", heavy_path], capture_output=True, text=True, timeout=90)
+        r = reply(p.stdout)
+        wall = time.monotonic() - t0
+        print(f"heavy search: exit {p.returncode} in {wall:.1f} s: {r.get('status')}: {r.get('reason')}")
+        if r.get("status") != "FAILED" or "CPU-time cap" not in r.get("reason", "") or wall > 30:
+            failures.append(f"the CPU-time cap did not stop the heavy search: {p.stdout} {p.stderr}")
+        # 3. the bounded queue
+        procs = []
+        for i in range(3):
+            procs.append(subprocess.Popen(ground + ["--case", heavy_path, "--id", f"heavy-{i}"], stdout=subprocess.PIPE,
+                                          stderr=subprocess.PIPE, text=True))
+            time.sleep(0.1)
+        replies = [reply(q.communicate(timeout=120)[0]) for q in procs]
+        verdicts = [(r.get("status"), r.get("reason", "")[:60]) for r in replies]
+        print(f"three at once: {verdicts}")
+        if sum(1 for s, why in verdicts if s == "REJECTED" and why.startswith("busy")) < 1:
+            failures.append(f"no request was refused as busy with 2 allowed: {verdicts}")
+        p = subprocess.run(ground + ["--case", ok_path], capture_output=True, text=True, timeout=120)
+        if reply(p.stdout).get("status") != "OK":
+            failures.append(f"case 2 not answered OK after the refused ones: {p.stdout} {p.stderr}")
+        # 4. cancel on shutdown
+        q = subprocess.Popen(ground + ["--case", heavy_path, "--id", "cancelled"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        deadline = time.monotonic() + 20
+        while not children_of(planner.pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        kids = children_of(planner.pid)
+        if not kids:
+            failures.append("the heavy request never started computing")
+        planner.send_signal(signal.SIGTERM)
+        t0 = time.monotonic()
+        try:
+            rc = planner.wait(timeout=5)
+            print(f"SIGTERM while computing: exit {rc} after {time.monotonic() - t0:.2f} s; computation pid(s) {kids}")
+            if rc != 0:
+                failures.append(f"the planner exited {rc} on SIGTERM")
+        except subprocess.TimeoutExpired:
+            failures.append("the planner did not stop within 5 s of SIGTERM while computing")
+        left = [k for k in kids if os.path.exists(f"/proc/{k}") and "Z" not in open(f"/proc/{k}/stat").read().split()[2]]
+        if left:
+            failures.append(f"computations left running after shutdown: {left}")
+        q.kill()
+        q.wait()
+    finally:
+        if planner.poll() is None:
+            os.killpg(planner.pid, signal.SIGKILL)
+            planner.wait()
+        log = planner.stdout.read() if planner.stdout else ""
+        print("planner log (tail):\n" + "\n".join(log.splitlines()[-15:]))
+    for f in failures:
+        print("FAIL: " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

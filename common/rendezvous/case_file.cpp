@@ -447,7 +447,7 @@ namespace {
 
 double window_points(const OrbitWindow& w, double step_rad) {
   if (!(step_rad > 0.0) || !std::isfinite(step_rad)) return 0.0;  // refused later, with its reason
-  const double per_rev = std::floor(std::max(0.0, w.u_to_rad - w.u_from_rad) / step_rad) + 1.0;
+  const double per_rev = std::floor(std::max(0.0, w.u_to_rad - w.u_from_rad) / step_rad + 1e-9) + 1.0;  // as window_grid
   const double revs = std::max(0.0, double(w.revolution_last) - double(w.revolution_first) + 1.0);
   return per_rev * revs;
 }

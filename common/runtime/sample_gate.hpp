@@ -13,6 +13,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "bus/bus.hpp"
 #include "bus/sample_checks.hpp"
 #include "runtime/refusals.hpp"
 #include "runtime/service_log.hpp"

@@ -63,6 +63,25 @@ TEST(rendezvous_CaseFile, SeedCasesLoad) {
   }
 }
 
+// The budget count agrees with the grids the planner would build: exactly for windows of whole revolutions (every
+// point before rendezvous), an upper bound once points after rendezvous are cut.
+TEST(rendezvous_CaseFile, GridPointCountMatchesTheGridsItStandsFor) {
+  for (const auto& file : test::seed_case_files()) {
+    const auto c = test::load_seed_case(file);
+    double built = double(optimum_grid(c).size());
+    for (const auto& w : search_windows(c)) built += double(w.psi_candidates_rad.size());
+    const double counted = grid_point_count(c);
+    EXPECT_GE(counted, built) << file;
+    EXPECT_LE(counted, built + 2.0 + 0.02 * built) << file << ": the count may only add the points cut at rendezvous";
+  }
+  const auto big = parse_case(nlohmann::json::parse(R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4],
+    "rendezvous": {"rev": 100, "u_deg": 0},
+    "search": {"grid_step_deg": 0.5, "windows": [{"rev_first": 1, "rev_last": 46, "u_from_deg": 0, "u_to_deg": 360, "components": "T"},
+                                                {"rev_first": 1, "rev_last": 46, "u_from_deg": 0, "u_to_deg": 360, "components": "T"}]}})"),
+                              "big");
+  EXPECT_DOUBLE_EQ(grid_point_count(big), 2.0 * 46.0 * 721.0);  // 721 points per revolution at 0.5 deg
+}
+
 TEST(rendezvous_CaseFile, MinimalCaseLoads) {
   const auto c = load_case_file(write_temp("minimal", kMinimal));
   EXPECT_EQ(c.b.size(), 4);

@@ -1,2 +1,2 @@
-gnc_unit_test(runtime_tests ack_instances_test.cpp event_queue_test.cpp finished_instances_test.cpp refusals_test.cpp topology_test.cpp)
+gnc_unit_test(runtime_tests ack_instances_test.cpp event_queue_test.cpp finished_instances_test.cpp refusals_test.cpp sample_gate_test.cpp topology_test.cpp)
 target_link_libraries(runtime_tests PRIVATE gnc_runtime)

@@ -1,4 +1,4 @@
-# One process per folder (DESIGN §2); each is a thin DDS shell over the libraries in common/.
+# One process per folder (docs/design.md §2); each is a thin DDS shell over the libraries in common/.
 add_subdirectory(ephemeris)
 add_subdirectory(ground)
 add_subdirectory(thermal_monitor)

@@ -29,7 +29,7 @@ fdds::DomainParticipant* Bus::create(fdds::DomainParticipantFactory* factory, in
 
 Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id), insecure_(options.security.insecure) {
   if (!insecure_) peer_authentication_ = std::make_unique<PeerAuthentication>();
-  // Fast DDS misbehaves on high domain ids (ports collide with the ephemeral range): DESIGN notes.
+  // Fast DDS misbehaves on high domain ids (ports collide with the ephemeral range): docs/design.md §15.
   if (options.domain_id < 0 || options.domain_id > 200)
     throw BusError("domain id " + std::to_string(options.domain_id) + " out of range [0, 200]");
   const std::string path = options.profiles_path.empty() ? default_profiles_path() : options.profiles_path;

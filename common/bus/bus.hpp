@@ -138,7 +138,7 @@ class Writer : private fdds::DataWriterListener {
     if (manual_by_topic_) writer_->assert_liveliness();
   }
   int matched() const { return matched_.load(); }
-  // Waits until at least `count` readers matched (discovery is not instant: DESIGN notes).
+  // Waits until at least `count` readers matched (discovery is not instant: docs/design.md §15).
   bool wait_for_readers(int count, std::chrono::milliseconds timeout) const {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (matched_.load() < count) {
@@ -189,7 +189,7 @@ inline std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t
   return h;
 }
 
-// Liveliness of the writers a reader is matched with (DESIGN §2: the ground sees a dead service in ~1 s).
+// Liveliness of the writers a reader is matched with (docs/design.md §2: the ground sees a dead service in ~1 s).
 struct LivelinessChange {
   int alive_count;
   int not_alive_count;

@@ -1,6 +1,6 @@
 #pragma once
-// The one place where IDL structs and domain types are converted (DESIGN §2 layout). Bounded IDL strings and
-// sequences are checked here before writing: Fast DDS does not enforce the bounds (DESIGN notes).
+// The one place where IDL structs and domain types are converted (docs/design.md §2 layout). Bounded IDL strings and
+// sequences are checked here before writing: Fast DDS does not enforce the bounds (docs/design.md §15).
 #include <string>
 #include <string_view>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Topic names (DESIGN §2, contract) and the QoS profile pair each one uses in deploy/dds/profiles.xml
+// Topic names (docs/design.md §2, contract) and the QoS profile pair each one uses in deploy/dds/profiles.xml
 // ("w.<profile>" for writers, "r.<profile>" for readers).
 #include <string_view>
 

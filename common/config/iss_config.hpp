@@ -1,5 +1,5 @@
 #pragma once
-// The mission's parameters (DESIGN §5), loaded from one JSON file and validated at start.
+// The mission's parameters (docs/design.md §5), loaded from one JSON file and validated at start.
 #include <stdexcept>
 #include <string>
 

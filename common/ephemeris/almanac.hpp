@@ -1,5 +1,5 @@
 #pragma once
-// UTC dates and the low-precision solar almanac of DESIGN §7 (contract).
+// UTC dates and the low-precision solar almanac of docs/design.md §7 (contract).
 #include <string>
 #include <string_view>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The ephemeris of a scenario: circular orbit + sun model, and the derived quantities published every tick
-// (DESIGN §7): r, v, q_L_I, s_I, β, sunlit, orbit angle from orbit noon, eclipse entry/exit of the orbit.
+// (docs/design.md §7): r, v, q_L_I, s_I, β, sunlit, orbit angle from orbit noon, eclipse entry/exit of the orbit.
 #include <optional>
 
 #include "ephemeris/orbit.hpp"
@@ -33,7 +33,7 @@ class EphemerisModel {
  public:
   EphemerisModel(const CircularOrbit& orbit, const SunModel& sun);
 
-  // DESIGN §7 synthetic geometry for sweeps: orbit (i, Ω = 0, u = 0 at t = 0), sun at
+  // docs/design.md §7 synthetic geometry for sweeps: orbit (i, Ω = 0, u = 0 at t = 0), sun at
   // s = cos B û_noon + sin B n̂ with û_noon the ISS direction at t = 0, so t = 0 is orbit noon.
   static EphemerisModel synthetic_beta(double beta_rad, CircularOrbitParams orbit_params = {});
 

@@ -1,5 +1,5 @@
 #pragma once
-// Circular orbit with J2 nodal regression (DESIGN §5, §7).
+// Circular orbit with J2 nodal regression (docs/design.md §5, §7).
 //   Ω(t) = Ω(epoch) + Ω̇ t,  Ω̇ = −1.5 n J2 (R/a)² cos i;   u(t) = u(epoch) + n t.
 #include "ephemeris/geometry.hpp"
 

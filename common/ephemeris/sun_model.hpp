@@ -1,6 +1,6 @@
 #pragma once
 // Where the sun is as a function of simulation time: either from the almanac at epoch + t (Γ advancing with
-// the date), or a fixed direction (the synthetic beta geometry of DESIGN §7).
+// the date), or a fixed direction (the synthetic beta geometry of docs/design.md §7).
 #include "ephemeris/geometry.hpp"
 
 namespace gnc::ephem {

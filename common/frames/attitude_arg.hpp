@@ -1,5 +1,5 @@
 #pragma once
-// The attitude argument grammar of the ground tool and the CLI (DESIGN §2, §4):
+// The attitude argument grammar of the ground tool and the CLI (docs/design.md §2, §4):
 //   +XVV          body axes aligned with LVLH (yaw = pitch = roll = 0)
 //   -XVV          yaw 180°
 //   ypr:Y,P,R     LVLH yaw, pitch, roll in degrees (3-2-1), each within [-180, 180]

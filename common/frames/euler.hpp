@@ -1,5 +1,5 @@
 #pragma once
-// LVLH-referenced yaw–pitch–roll, 3-2-1 sequence (DESIGN §4): R_B_L = R_x(roll) R_y(pitch) R_z(yaw),
+// LVLH-referenced yaw–pitch–roll, 3-2-1 sequence (docs/design.md §4): R_B_L = R_x(roll) R_y(pitch) R_z(yaw),
 // with frame (passive) elementary rotations.
 #include "math/rotation.hpp"
 

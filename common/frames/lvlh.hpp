@@ -1,5 +1,5 @@
 #pragma once
-// Local-vertical local-horizontal frame (DESIGN §4):
+// Local-vertical local-horizontal frame (docs/design.md §4):
 //   z_L = −r̂ (nadir), y_L = −(r × v)/|r × v| (negative orbit normal), x_L = y_L × z_L (≈ velocity).
 #include "math/rotation.hpp"
 

@@ -1,4 +1,4 @@
-# Lockstep bookkeeping of the service graph (DESIGN §3): the clock master's barrier and the tick pairing of
+# Lockstep bookkeeping of the service graph (docs/design.md §3): the clock master's barrier and the tick pairing of
 # two streams. No DDS, no clock: times are passed in.
 add_library(gnc_lockstep STATIC lockstep_barrier.cpp)
 target_include_directories(gnc_lockstep PUBLIC ${PROJECT_SOURCE_DIR}/common)

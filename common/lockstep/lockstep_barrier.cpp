@@ -39,7 +39,16 @@ void LockstepBarrier::published(std::uint64_t tick, Clock::time_point now) {
   if (last_published_ && tick <= *last_published_)
     throw std::invalid_argument("lockstep: tick " + std::to_string(tick) + " is not after the last published tick " +
                                 std::to_string(*last_published_));
-  if (!ready()) ++counters_.timeouts;
+  if (!ready()) {
+    ++counters_.timeouts;
+    // An optional peer that let the clock time out is dropped like a lost one until it answers again: alive but
+    // silent (a stalled input, a reader that stopped receiving), it must cost one timeout, not one per tick.
+    for (Peer& p : peers_)
+      if (p.role == PeerRole::kOptional && wait_state(p) == Wait::kAwaited) {
+        p.synced = false;
+        ++counters_.peers_dropped;
+      }
+  }
   last_published_ = tick;
   awaiting_answers_ = true;
   published_at_ = now;

@@ -1,12 +1,13 @@
 #pragma once
-// The clock master's lockstep rule (DESIGN §3): tick k+1 is published only after the answers to tick k are in.
+// The clock master's lockstep rule (docs/design.md §3): tick k+1 is published only after the answers to tick k are in.
 //
 // Peers:
 //   * required (the actuator sim: its attitude/state k carries the vehicle truth). Always waited for, alive or
 //     not: a tick the vehicle never flew cannot be taken back, so only the caller's timeout moves the clock on
 //     without it;
 //   * optional (thermal monitor, planner): waited for only while alive and synced. A peer whose liveliness is
-//     LOST is dropped at once (no timeout stall per tick); a peer that comes back is waited for again only
+//     LOST is dropped at once (no timeout stall per tick), and so is one that is alive but let the clock time
+//     out (silent: it costs one timeout, not one per tick); a peer that comes back is waited for again only
 //     after it has answered one tick (it may still be restoring its state).
 // A peer with a lag of L ticks must have answered tick k − L (none needed while k < L): it only observes, so the
 // run stays deterministic while its hop leaves the critical path.
@@ -28,7 +29,7 @@ enum class PeerRole { kRequired, kOptional };
 struct LockstepCounters {
   std::uint64_t ticks_published = 0;
   std::uint64_t timeouts = 0;       // ticks published while a peer was still awaited (the clock moved on)
-  std::uint64_t peers_dropped = 0;  // optional peers whose liveliness was LOST
+  std::uint64_t peers_dropped = 0;  // optional peers whose liveliness was LOST or that let the clock time out
   std::uint64_t resends = 0;        // ticks republished for a restarted required peer
 };
 

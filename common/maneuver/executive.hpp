@@ -1,6 +1,6 @@
 #pragma once
 // The planner's executive: what the vehicle is told to do at every control tick. Holds an LVLH attitude, or
-// flies a committed plan from its start to its end and then holds the final attitude (DESIGN §8, §11).
+// flies a committed plan from its start to its end and then holds the final attitude (docs/design.md §8, §11).
 // A hold is the degenerate eigenaxis maneuver (angle 0): its reference carries the inverse-dynamics
 // feed-forward of holding in LVLH against gravity gradient and aero.
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// OPM and TCOPM maneuvers for the attitude planner service (DESIGN §8, §11; issue 5 item 4). No DDS, no threads of
+// OPM and TCOPM maneuvers for the attitude planner service (docs/design.md §8, §11; issue 5 item 4). No DDS, no threads of
 // its own beyond PlanningWorker's: the service calls prepare() on its logic thread, run() in a PlanningWorker, and
 // remember() + Executive::commit() back on its logic thread.
 //
@@ -37,7 +37,7 @@ struct OptimalOptions {
   int segments = 93;                       // Hermite–Simpson segments (library default; ~1 min each for 93 min)
   int threads = 2;                         // parallel starts
   int perturbed_starts_per_direction = 1;  // 2 eigenaxis + 2 perturbed starts (the library's bench: ~1.7 s)
-  planning::optimal::AttitudeEnvelope envelope;  // DESIGN §8 defaults: tilt ≤ 45°, rate ≤ 0.2°/s relative to LVLH
+  planning::optimal::AttitudeEnvelope envelope;  // docs/design.md §8 defaults: tilt ≤ 45°, rate ≤ 0.2°/s relative to LVLH
   double now_lead_s = 600.0;               // `now`: start this many sim seconds after acceptance
   double ready_margin_s = 5.0;             // the plan must be committed at least this long before its start
   double max_final_error_deg = 0.5;        // closed-loop end attitude error accepted (issue 5 item 6)

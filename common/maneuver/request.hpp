@@ -1,5 +1,5 @@
 #pragma once
-// A maneuver request as the ground sends it (DESIGN §11) and its validation into a resolved plan request.
+// A maneuver request as the ground sends it (docs/design.md §11) and its validation into a resolved plan request.
 #include <optional>
 #include <string>
 #include <variant>
@@ -19,7 +19,7 @@ struct ManeuverRequest {
 };
 
 struct Envelope {
-  double max_rate_rel_lvlh_deg_per_s = 0.2;  // DESIGN §8 operational envelope
+  double max_rate_rel_lvlh_deg_per_s = 0.2;  // docs/design.md §8 operational envelope
   double max_duration_min = 600.0;
   double from_tolerance_deg = 2.0;           // --from must be where the vehicle is told to be
   double max_start_lead_s = 7.0 * 86400.0;   // a plan further ahead rests on an ephemeris nobody has checked

@@ -1,5 +1,5 @@
 #pragma once
-// Screening of a plan before it flies (DESIGN §8): predicted propellant and the SSV verdicts along the planned
+// Screening of a plan before it flies (docs/design.md §8): predicted propellant and the SSV verdicts along the planned
 // path, sampled like the plan message.
 #include <string>
 

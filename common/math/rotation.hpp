@@ -1,5 +1,5 @@
 #pragma once
-// Quaternion and DCM helpers on Eigen (DESIGN §4).
+// Quaternion and DCM helpers on Eigen (docs/design.md §4).
 // Convention: q_B_I is the Hamilton quaternion whose Eigen rotation matrix R_B_I maps ECI components to
 // body components, v_B = R_B_I v_I. Composition follows the matrices: q_B_I = q_B_L * q_L_I.
 #include <Eigen/Dense>

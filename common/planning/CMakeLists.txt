@@ -1,4 +1,4 @@
-# Attitude planners (DESIGN §8). One library per planner, so the Ipopt-based OPM/TCOPM targets sit beside the
+# Attitude planners (docs/design.md §8). One library per planner, so the Ipopt-based OPM/TCOPM targets sit beside the
 # eigenaxis baseline (and may link it for their initial guesses) without pulling Ipopt into it.
 # All of them share reference_point.hpp (what a plan streams) and the gnc_spacecraft dynamics.
 
@@ -8,7 +8,7 @@ add_library(gnc_planning_eigenaxis STATIC maneuver_profile.cpp eigenaxis.cpp)
 target_link_libraries(gnc_planning_eigenaxis PUBLIC gnc_spacecraft gnc_trajectory)
 gnc_warnings(gnc_planning_eigenaxis)
 
-# Fuel-optimal OPM and thermally-constrained TCOPM (DESIGN §8): Hermite–Simpson collocation over the
+# Fuel-optimal OPM and thermally-constrained TCOPM (docs/design.md §8): Hermite–Simpson collocation over the
 # spacecraft library's templated dynamics, exact sparse derivatives by forward AD, Ipopt (MUMPS).
 add_library(gnc_planning_optimal STATIC
   optimal/optimal_request.cpp

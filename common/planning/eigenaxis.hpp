@@ -1,11 +1,11 @@
 #pragma once
-// Eigenaxis baseline maneuver (DESIGN §8): a rotation relative to LVLH about the fixed body axis of the
+// Eigenaxis baseline maneuver (docs/design.md §8): a rotation relative to LVLH about the fixed body axis of the
 // attitude change from q_B_L,0 to q_B_L,f, with an accelerate–coast–decelerate rate profile over the given
 // duration; the control torque comes from inverse dynamics on the actual orbit. The start time is the
 // caller's (orbit noon is a caller's choice).
 //
-// Convention (DESIGN §4, composition follows the matrices): the attitude change is q_Bf_B0 = q_B_L,f q_B_L,0⁻¹
-// (the DESIGN's "q_B_L,0⁻¹ q_B_L,f" written in this repository's matrix order). Its axis has the same
+// Convention (docs/design.md §4, composition follows the matrices): the attitude change is q_Bf_B0 = q_B_L,f q_B_L,0⁻¹
+// (the starting design's "q_B_L,0⁻¹ q_B_L,f" written in this repository's matrix order). Its axis has the same
 // components in B0 and Bf; the body turns by θ(t) about it: R_B_L(t) = R_e(θ(t)) R_B_L,0 with R_e(θ) the
 // frame rotation by θ about e, so w_BL_B = θ̇ e and ẇ_BL_B = θ̈ e.
 //
@@ -20,7 +20,7 @@ namespace gnc::planning {
 
 // kShortWay: the rotation of angle ≤ 180°; kLongWay: the same end attitude reached the other way round
 // (angle 360° − θ about −e). For a 180° change (+XVV → −XVV) they are the two mirror-image paths the
-// OPM needs as starts (DESIGN §8, "eigenaxis both ways round").
+// OPM needs as starts (docs/design.md §8, "eigenaxis both ways round").
 enum class RotationDirection { kShortWay, kLongWay };
 
 struct EigenaxisRotation {
@@ -53,7 +53,7 @@ class EigenaxisManeuver {
   // profile phase (the torque is smooth inside a phase) with steps ≤ max_step_s.
   double predicted_propellant_kg(double max_step_s = 1.0) const;
 
-  // Samples [t0, tf] every dt_s, the end included; tau_B = control torque (DESIGN §12 CSV columns).
+  // Samples [t0, tf] every dt_s, the end included; tau_B = control torque (docs/design.md §12 CSV columns).
   trajectory::Trajectory sample(double dt_s) const;
 
   const EigenaxisRequest& request() const { return request_; }

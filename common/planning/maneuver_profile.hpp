@@ -1,5 +1,5 @@
 #pragma once
-// Accelerate–coast–decelerate angle profile for a rotation of `angle_rad` in `duration_s` (DESIGN §8):
+// Accelerate–coast–decelerate angle profile for a rotation of `angle_rad` in `duration_s` (docs/design.md §8):
 // constant angular acceleration over the first fraction of the duration, constant rate, constant deceleration
 // over the last fraction. The rate is continuous (a trapezoid, zero at both ends); the acceleration steps.
 namespace gnc::planning {

@@ -1,5 +1,5 @@
 #pragma once
-// One instant of a planned attitude reference (DESIGN §8 output): what the planner streams as
+// One instant of a planned attitude reference (docs/design.md §8 output): what the planner streams as
 // `attitude/command` (attitude, rate, acceleration, feed-forward torque) plus the LVLH-relative view.
 // Shared by every planner (eigenaxis here; OPM/TCOPM interpolate their transcription into the same shape).
 #include "math/rotation.hpp"

@@ -1,4 +1,4 @@
-# Rendezvous strategy planner (seed 002, DESIGN §10): plain domain library — no files, no clock, no DDS.
+# Rendezvous strategy planner (seed 002, docs/design.md §10): plain domain library — no files, no clock, no DDS.
 add_library(gnc_rendezvous STATIC
   case_types.cpp
   reference_orbit.cpp

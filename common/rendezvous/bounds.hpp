@@ -1,6 +1,6 @@
 #pragma once
 // Lower bounds on F = Σ |Δv_i| for any strategy that satisfies the equations (any points, any κ).
-// From the standard form (DESIGN §10):
+// From the standard form (docs/design.md §10):
 //   rows 1 + 3:               Σ T = B₁ + B₃                        ⇒ Σ |Δv| ≥ |B₁ + B₃|        (Δa term)
 //   2·(row 1 + row 3) − row 1, row 2:
 //     Σ (2T cos θ − N sin θ, 2T sin θ + N cos θ) = (B₁ + 2B₃, B₂)   and each term has length √(4T² + N²)

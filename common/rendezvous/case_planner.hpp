@@ -1,5 +1,5 @@
 #pragma once
-// The orchestration of a rendezvous case (seed 002, DESIGN §10): κ, base strategy (search over windows, the
+// The orchestration of a rendezvous case (seed 002, docs/design.md §10): κ, base strategy (search over windows, the
 // given points, or the reference as printed), optional split of the first maneuver and α sweep, optional
 // constrained optimum, equation residual and the validation by propagation. Shared by `gnc-analyze rendezvous`
 // and gnc-rendezvous-planner so that both give the same strategy and the same JSON (case_plan_json).

@@ -1,5 +1,5 @@
 #pragma once
-// Value types of the rendezvous strategy planner (seed 002, DESIGN §10).
+// Value types of the rendezvous strategy planner (seed 002, docs/design.md §10).
 //
 // Conventions (contract for every file in common/rendezvous):
 // - ψ (`psi_rad`) is the time-to-go of an impulse in radians of the reference orbit, ψ = n (t_RDV − t) ≥ 0.

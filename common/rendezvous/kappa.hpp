@@ -1,5 +1,5 @@
 #pragma once
-// Choice of the J2 factor κ of the linear model (DESIGN §10): 0 (Kuzmak's Keplerian model), the J2 theory
+// Choice of the J2 factor κ of the linear model (docs/design.md §10): 0 (Kuzmak's Keplerian model), the J2 theory
 // value, a value fitted to a reference strategy, or a given value.
 #include <string>
 #include <string_view>

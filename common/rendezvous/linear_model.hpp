@@ -1,5 +1,5 @@
 #pragma once
-// Kuzmak's six linearised rendezvous equations in the standard form of DESIGN §10 (seed 002 eq. 1 with
+// Kuzmak's six linearised rendezvous equations in the standard form of docs/design.md §10 (seed 002 eq. 1 with
 // φ = −ψ and its transcription defects corrected). For impulses (T, N, W) at time-to-go ψ ≥ 0:
 //
 //   n·Δr  = Σ [ 2T(1 − cos θ) + N sin θ ]

@@ -1,5 +1,5 @@
 #pragma once
-// Constrained optimum (beyond seed 002, DESIGN §10): minimise F = Σ |Δv_j| over a dense grid of application
+// Constrained optimum (beyond seed 002, docs/design.md §10): minimise F = Σ |Δv_j| over a dense grid of application
 // points subject to the linear equations, a cap on each burn and a cap on each revolution's total:
 //   min Σ_j |Δv_j|   s.t.   Σ_j A(ψ_j) Δv_j = B,   |Δv_j| ≤ c,   Σ_{j ∈ rev k} |Δv_j| ≤ C  (every k).
 // The impulse at point j is written as Σ_c m_c u_c, magnitudes m_c ≥ 0 along unit directions u_c of its

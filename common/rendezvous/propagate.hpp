@@ -1,5 +1,5 @@
 #pragma once
-// Validation of a strategy by nonlinear propagation (DESIGN §10): the station on its circular reference orbit
+// Validation of a strategy by nonlinear propagation (docs/design.md §10): the station on its circular reference orbit
 // and the chaser are integrated with two-body + J2 gravity (RK4), from the time of the first impulse to the
 // rendezvous, the chaser receiving the impulses in its own local frame (T along ĥ × r̂, N along r̂, W along ĥ).
 //

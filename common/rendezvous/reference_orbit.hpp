@@ -1,6 +1,6 @@
 #pragma once
 // The station's circular reference orbit of the linear theory (seed 002: "w is the orbital velocity of the
-// reference circular orbit"), with the Earth constants of DESIGN §5.
+// reference circular orbit"), with the Earth constants of docs/design.md §5.
 namespace gnc::rendezvous {
 
 struct EarthModel {
@@ -24,7 +24,7 @@ ReferenceOrbit orbit_from_altitude(double altitude_m, double inclination_rad, co
 ReferenceOrbit orbit_from_mean_motion(double mean_motion_rad_per_s, double inclination_rad,
                                       const EarthModel& earth = {});
 
-// J2 apsidal-motion factor of DESIGN §10: κ = ω̇ / n = ¾ J2 (R/a)² (5 cos² i − 1).
+// J2 apsidal-motion factor of docs/design.md §10: κ = ω̇ / n = ¾ J2 (R/a)² (5 cos² i − 1).
 double kappa_j2_theory(const ReferenceOrbit& orbit);
 
 }  // namespace gnc::rendezvous

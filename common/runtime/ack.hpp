@@ -1,5 +1,5 @@
 #pragma once
-// ground/ack for one service (DESIGN §11 lifecycle): every service answers commands the same way.
+// ground/ack for one service (docs/design.md §11 lifecycle): every service answers commands the same way.
 #include <memory>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Service logs stamped with simulation time (DESIGN §3): "[t=  1234.5 s] gnc-planner: message". Callable from any
+// Service logs stamped with simulation time (docs/design.md §3): "[t=  1234.5 s] gnc-planner: message". Callable from any
 // thread; text from peers is printed escaped (bus::printable), so a forged id cannot write to the operator's terminal.
 #include <atomic>
 #include <string>

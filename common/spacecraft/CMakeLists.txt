@@ -1,4 +1,4 @@
-# Spacecraft model (DESIGN §5, §9): environment torques, rigid-body dynamics and RK4, attitude controller,
+# Spacecraft model (docs/design.md §5, §9): environment torques, rigid-body dynamics and RK4, attitude controller,
 # PWM thrusters and the actuator simulator's core. Plain domain library: no DDS, no files, no clock.
 # The torque and dynamics headers are templates on the scalar so the OPM/TCOPM planners can differentiate
 # them with Eigen's AutoDiffScalar.

@@ -1,5 +1,5 @@
 #pragma once
-// The actuator simulator's core (DESIGN §3, §9): one control cycle at a time, no DDS, no clock.
+// The actuator simulator's core (docs/design.md §3, §9): one control cycle at a time, no DDS, no clock.
 //
 // step(t_k → t_k + dt):
 //   1. an optional command is validated (finite, unit q_B_I within 1e-6, rate/acceleration bounds, time not

@@ -1,5 +1,5 @@
 #pragma once
-// Exponential atmosphere (DESIGN §5): ρ(h) = ρ0 exp(−(h − h0)/H). Defaults ρ0 = 3.725e-12 kg/m³ at
+// Exponential atmosphere (docs/design.md §5): ρ(h) = ρ0 exp(−(h − h0)/H). Defaults ρ0 = 3.725e-12 kg/m³ at
 // h0 = 400 km, H = 58.515 km give ρ(415 km) ≈ 2.8e-12 kg/m³.
 #include <cmath>
 

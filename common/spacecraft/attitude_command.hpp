@@ -1,5 +1,5 @@
 #pragma once
-// The time-tagged reference the planner streams each control cycle (DESIGN §3, §8 output, §9): a q_B_I-based
+// The time-tagged reference the planner streams each control cycle (docs/design.md §3, §8 output, §9): a q_B_I-based
 // reference — attitude, inertial body rate, its derivative and the feed-forward torque — so the simulator
 // needs no knowledge of how the plan was made (eigenaxis, OPM, hold) and can extrapolate it across a late
 // tick with the rate and acceleration.
@@ -18,7 +18,7 @@ struct AttitudeCommand {
   math::Vec3 tau_ff_B = math::Vec3::Zero();  // feed-forward control torque, N·m (includes J ẇ)
 };
 
-// Sanity bounds for a command. The ISS's operational envelope is ≤ 0.2°/s relative to LVLH (DESIGN §8) and
+// Sanity bounds for a command. The ISS's operational envelope is ≤ 0.2°/s relative to LVLH (docs/design.md §8) and
 // its couples give ≤ 1e-4 rad/s²; the bounds are an order of magnitude above, to catch garbage, not to police
 // plans.
 struct CommandLimits {

@@ -22,7 +22,7 @@ ControllerGains design_controller(const SpacecraftModel& model, const Controller
 
 ControlOutput attitude_control(const ControllerGains& g, const AttitudeReference& ref, const AttitudeState& s) {
   ControlOutput out;
-  // q_B_R = q_B_I q_R_I⁻¹; its rotation vector (math::rotation_vector(q_R_I, q_B_I)) is −θ in the DESIGN §4
+  // q_B_R = q_B_I q_R_I⁻¹; its rotation vector (math::rotation_vector(q_R_I, q_B_I)) is −θ in the docs/design.md §4
   // convention (R_B_R = I − [θ×] for a body turned by θ from the reference).
   const Quat q_B_R = (s.q_B_I * ref.q_B_I.conjugate()).normalized();
   out.attitude_error_B_rad = -math::rotation_vector(ref.q_B_I, s.q_B_I);

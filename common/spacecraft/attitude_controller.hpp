@@ -1,5 +1,5 @@
 #pragma once
-// Attitude controller of the actuator simulator (DESIGN §9): feed-forward torque + PD on the attitude error
+// Attitude controller of the actuator simulator (docs/design.md §9): feed-forward torque + PD on the attitude error
 // (small-angle rotation vector of the body relative to the reference) and the rate error, saturated per axis
 // at the thruster torque τ_max,i = F L_i.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Environment torques in body axes (DESIGN §5), templated on the scalar of the attitude so that AutoDiff
+// Environment torques in body axes (docs/design.md §5), templated on the scalar of the attitude so that AutoDiff
 // can differentiate them with respect to q_B_I. The orbit (r_I, v_I) enters as plain doubles: in the
 // simulator and in the fixed-duration collocation it is a known function of time, not a variable.
 #include <cmath>
@@ -17,7 +17,7 @@ struct OrbitSample {
 };
 
 // Gravity gradient τ_gg = 3 μ/|r|³ ĉ × (J ĉ), ĉ = nadir unit vector in body axes (= −r̂ rotated into the body;
-// the sign of ĉ cancels). For a circular orbit μ/|r|³ = n², the 3n² form of DESIGN §5.
+// the sign of ĉ cancels). For a circular orbit μ/|r|³ = n², the 3n² form of docs/design.md §5.
 template <class T>
 Vec3T<T> gravity_gradient_torque_B(const Mat3& J, double mu_m3_per_s2, const QuatWxyzT<T>& q_B_I, const Vec3& r_I) {
   const double r = r_I.norm();
@@ -29,8 +29,8 @@ Vec3T<T> gravity_gradient_torque_B(const Mat3& J, double mu_m3_per_s2, const Qua
 
 // Aerodynamic τ_a = r_cp × F_D, F_D = −½ ρ C_D A |v| v in body axes. The velocity is the inertial one: the
 // co-rotating atmosphere (ω_E × r, ≤ 0.49 km/s against 7.66 km/s, i.e. ≤ 6.5 % in speed and ≤ 3.7° in
-// direction at 51.6°) is neglected, well inside the low confidence of ρ and A (DESIGN §5). A constant
-// projected area A is used, as DESIGN §5 specifies.
+// direction at 51.6°) is neglected, well inside the low confidence of ρ and A (docs/design.md §5). A constant
+// projected area A is used, as docs/design.md §5 specifies.
 template <class T>
 Vec3T<T> aero_torque_B(const EnvironmentParams& env, const QuatWxyzT<T>& q_B_I, const OrbitSample& orbit) {
   const config::AeroParams& aero = env.aero;

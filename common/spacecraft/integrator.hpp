@@ -1,5 +1,5 @@
 #pragma once
-// Fixed-step RK4 for the attitude state with substeps (DESIGN §5 "RK4 or better", §9). The quaternion is
+// Fixed-step RK4 for the attitude state with substeps (docs/design.md §5 "RK4 or better", §9). The quaternion is
 // renormalised after every substep: RK4 does not preserve |q| = 1 and the drift would otherwise grow
 // linearly over an orbit's 10⁵ substeps.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Where the ISS is at the integrator's substep times, and how LVLH moves (DESIGN §3, §9). Two sources:
+// Where the ISS is at the integrator's substep times, and how LVLH moves (docs/design.md §3, §9). Two sources:
 // the scenario's ephemeris model (offline analyses, planners), or the one `ephemeris/state` sample the
 // actuator simulator receives per tick, propagated across the tick.
 #include <functional>
@@ -28,7 +28,7 @@ struct LvlhMotion {
 };
 LvlhMotion lvlh_motion(const ephem::EphemerisModel& ephemeris, double t_s);
 
-// q_L_I of an orbit sample (the DESIGN §4 LVLH of r and v).
+// q_L_I of an orbit sample (the docs/design.md §4 LVLH of r and v).
 Quat q_L_I_of(const OrbitSample& orbit);
 
 }  // namespace gnc::spacecraft

@@ -1,5 +1,5 @@
 #pragma once
-// Quaternion kinematics on (w, x, y, z) 4-vectors, templated on the scalar (DESIGN §4 convention: q_B_I's
+// Quaternion kinematics on (w, x, y, z) 4-vectors, templated on the scalar (docs/design.md §4 convention: q_B_I's
 // rotation matrix R_B_I maps ECI components to body components; composition follows the matrices).
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
-// Rigid-body attitude dynamics (DESIGN §5): J ẇ = τ_env + τ_ctrl − w × (J w), dq_B_I/dt = −½ (0, w_B) ⊗ q_B_I.
+// Rigid-body attitude dynamics (docs/design.md §5): J ẇ = τ_env + τ_ctrl − w × (J w), dq_B_I/dt = −½ (0, w_B) ⊗ q_B_I.
 // Templated on the scalar: the simulator integrates them (integrator.hpp), the OPM/TCOPM planners will use
-// them as collocation defects with AutoDiff (DESIGN §8).
+// them as collocation defects with AutoDiff (docs/design.md §8).
 #include "spacecraft/environment_torques.hpp"
 
 namespace gnc::spacecraft {
@@ -39,7 +39,7 @@ inline Vec3 inverse_dynamics_torque_B(const SpacecraftModel& model, const Quat& 
 }
 
 // Angular momentum in ECI components, H_I = R_B_Iᵀ J w_B, and rotational kinetic energy ½ wᵀ J w: the
-// invariants of torque-free motion (tests of the integrator, DESIGN §14).
+// invariants of torque-free motion (tests of the integrator, docs/design.md §14).
 inline Vec3 angular_momentum_I(const SpacecraftModel& model, const Quat& q_B_I, const Vec3& w_B) {
   return q_B_I.normalized().conjugate() * (model.inertia_kg_m2 * w_B);
 }

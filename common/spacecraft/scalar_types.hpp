@@ -1,6 +1,6 @@
 #pragma once
 // Fixed-size Eigen types templated on the scalar, so the dynamics can be evaluated in double (simulator,
-// planners) and in Eigen::AutoDiffScalar (the OPM/TCOPM collocation, DESIGN §8 "exact derivatives").
+// planners) and in Eigen::AutoDiffScalar (the OPM/TCOPM collocation, docs/design.md §8 "exact derivatives").
 // Quaternions are plain 4-vectors (w, x, y, z) here: Eigen::Quaternion's SIMD paths assume float/double.
 #include <Eigen/Dense>
 

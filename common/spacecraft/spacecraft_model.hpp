@@ -1,7 +1,7 @@
 #pragma once
-// The rigid ISS as the dynamics see it (DESIGN §5): inertia, per-axis thruster couples, and the environment
+// The rigid ISS as the dynamics see it (docs/design.md §5): inertia, per-axis thruster couples, and the environment
 // parameters the torques need. Built once from the validated configuration; a plain value type shared by the
-// actuator simulator and the planners (DESIGN §8: the same dynamics code serves both).
+// actuator simulator and the planners (docs/design.md §8: the same dynamics code serves both).
 #include "config/iss_config.hpp"
 #include "math/rotation.hpp"
 
@@ -11,7 +11,7 @@ using math::Mat3;
 using math::Quat;
 using math::Vec3;
 
-inline constexpr double kStandardGravity_m_per_s2 = 9.80665;  // g0 of the propellant law (DESIGN §5)
+inline constexpr double kStandardGravity_m_per_s2 = 9.80665;  // g0 of the propellant law (docs/design.md §5)
 
 struct EnvironmentParams {
   double mu_m3_per_s2 = 0.0;    // Earth's gravitational parameter

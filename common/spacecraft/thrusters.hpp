@@ -1,9 +1,9 @@
 #pragma once
-// Per-axis ± thruster couples with pulse-width modulation inside each control cycle (DESIGN §5, §9).
+// Per-axis ± thruster couples with pulse-width modulation inside each control cycle (docs/design.md §5, §9).
 // A couple on axis i delivers τ_max,i = F · L_i while it fires; pulses start at the cycle start and last
 // t_on,i = |τ_cmd,i| / τ_max,i × cycle, capped at the cycle and dropped when shorter than the minimum
 // on-time (a valve cannot open for less). Propellant follows the actual on-times: the couple of effective
-// arm L_i consumes F / (Isp g0) while it fires, which is the DESIGN §5 law ṁ = Σ |τ_i| / (L_i Isp g0)
+// arm L_i consumes F / (Isp g0) while it fires, which is the docs/design.md §5 law ṁ = Σ |τ_i| / (L_i Isp g0)
 // evaluated on the torque the body really feels.
 #include "spacecraft/scalar_types.hpp"
 #include "spacecraft/spacecraft_model.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// SSV alarm lifecycle (DESIGN §6 item 4): RAISED (with kind, window, value, threshold, direction) → CLEARED
+// SSV alarm lifecycle (docs/design.md §6 item 4): RAISED (with kind, window, value, threshold, direction) → CLEARED
 // when the condition ends → ACKNOWLEDGED by the operator. Alarms stay listed until acknowledged (latched),
 // like Yamcs and COSMOS; an alarm acknowledged while still raised is done. Predicted alarms (from screening
 // a plan before it flies) are kept apart from measured ones.

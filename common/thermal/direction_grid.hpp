@@ -1,5 +1,5 @@
 #pragma once
-// Two-level grid of body-fixed directions for the cone-dwell maximum (DESIGN §6 item 3).
+// Two-level grid of body-fixed directions for the cone-dwell maximum (docs/design.md §6 item 3).
 // Level 1: iso-latitude rings every `ring_spacing_deg` with ⌈360° cos φ / spacing⌉ cells each (spacing ≤ 1°).
 // Level 2: each cell is refined into kSubPerSide × kSubPerSide sub-directions (its centre included), so the
 // maximum is evaluated ~5× finer than the cells everywhere, not only around one best cell.

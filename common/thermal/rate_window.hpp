@@ -1,6 +1,6 @@
 #pragma once
 // Pieces shared by the batch and the streaming SSV evaluators, so that both apply the same definitions
-// (DESIGN §6): the window's end point by interpolation of the cumulative sun angle, the run bookkeeping
+// (docs/design.md §6): the window's end point by interpolation of the cumulative sun angle, the run bookkeeping
 // of violating windows, and the final choice of the dwell maximum.
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// SSV metrics of a whole trajectory at once (DESIGN §6). Independent algorithm from the streaming monitor
+// SSV metrics of a whole trajectory at once (docs/design.md §6). Independent algorithm from the streaming monitor
 // (prefix sums + binary search for the rate test; bound-and-refine over the direction grid for the dwell).
 #include <span>
 #include <vector>
@@ -19,7 +19,7 @@ SsvReport evaluate_ssv(std::span<const SunSample> samples, const SsvThresholds& 
 std::vector<RateWindow> forward_average_windows(std::span<const SunSample> samples,
                                                 const SsvThresholds& thresholds = {});
 
-// Cumulative sunlit dwell (minutes) of one body direction: D(d) of DESIGN §6 item 3.
+// Cumulative sunlit dwell (minutes) of one body direction: D(d) of docs/design.md §6 item 3.
 double cone_dwell_min(std::span<const SunSample> samples, const math::Vec3& direction_B,
                       const SsvThresholds& thresholds = {});
 

@@ -1,5 +1,5 @@
 #pragma once
-// What the SSV screening of a trajectory finds (DESIGN §6, §12 `ssv`).
+// What the SSV screening of a trajectory finds (docs/design.md §6, §12 `ssv`).
 #include <array>
 #include <cstddef>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Streaming SSV monitor (DESIGN §6): sample by sample, memory bounded by the forward window plus the direction
+// Streaming SSV monitor (docs/design.md §6): sample by sample, memory bounded by the forward window plus the direction
 // grid. Gives the same report as evaluate_ssv() on the same samples (dwell bit-identical, in integer ns).
 // Live use: the window reported when a sample arrives is the one that ends at it (A at t − window).
 #include <deque>

@@ -1,5 +1,5 @@
 #pragma once
-// Thresholds of the static-sun-vector requirement (seed 000, "The thermal requirement"; DESIGN §6).
+// Thresholds of the static-sun-vector requirement (seed 000, "The thermal requirement"; docs/design.md §6).
 // Defaults are the paper's; the configuration file may override them.
 namespace gnc::thermal {
 

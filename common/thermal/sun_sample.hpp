@@ -1,5 +1,5 @@
 #pragma once
-// One sample of the sun as the body sees it: the input of both SSV metrics (DESIGN §6).
+// One sample of the sun as the body sees it: the input of both SSV metrics (docs/design.md §6).
 #include <cstdint>
 
 #include "math/rotation.hpp"
@@ -19,7 +19,7 @@ SunSample make_sun_sample(double t_s, const math::Quat& q_B_I, const math::Vec3&
 // evaluation orders (batch, streaming) give bit-identical dwell times.
 std::int64_t time_ns(double t_s);
 
-// Angular rate of the sun between two samples, deg/min (DESIGN §6 item 1).
+// Angular rate of the sun between two samples, deg/min (docs/design.md §6 item 1).
 double sun_rate_deg_per_min(const SunSample& a, const SunSample& b);
 
 }  // namespace gnc::thermal

@@ -1,4 +1,4 @@
-# Trajectory samples (the DESIGN §12 CSV row) and kinematic attitude profiles over an ephemeris.
+# Trajectory samples (the docs/design.md §12 CSV row) and kinematic attitude profiles over an ephemeris.
 add_library(gnc_trajectory STATIC ephemeris_sampling.cpp kinematic.cpp sun_samples.cpp)
 target_link_libraries(gnc_trajectory PUBLIC gnc_ephemeris gnc_thermal)
 gnc_warnings(gnc_trajectory)

@@ -1,5 +1,5 @@
 #pragma once
-// The trajectory CSV of DESIGN §12 (contract). Header, exactly:
+// The trajectory CSV of docs/design.md §12 (contract). Header, exactly:
 // t_s,q_w,q_x,q_y,q_z,w_x,w_y,w_z,tau_x,tau_y,tau_z,r_x,r_y,r_z,v_x,v_y,v_z,sun_x,sun_y,sun_z,sunlit
 #include <iosfwd>
 #include <stdexcept>
@@ -20,7 +20,7 @@ struct CsvError : std::runtime_error {
 
 enum class CsvColumns {
   kAll,       // every column must be a finite number
-  kSsvOnly,   // only t, q, sun and sunlit are read and checked (DESIGN §12 `ssv`); others are ignored
+  kSsvOnly,   // only t, q, sun and sunlit are read and checked (docs/design.md §12 `ssv`); others are ignored
 };
 
 // Checks: exact header; 21 cells per row; numeric finite cells; unit q (|‖q‖ − 1| ≤ 1e-6) and unit sun

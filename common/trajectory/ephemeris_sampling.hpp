@@ -1,6 +1,6 @@
 #pragma once
 // Sampling an attitude history over an ephemeris: the time grid every planner and profile uses, and the
-// orbit/Sun columns of each row taken from the ephemeris snapshot at the row's time (DESIGN §12 CSV contract).
+// orbit/Sun columns of each row taken from the ephemeris snapshot at the row's time (docs/design.md §12 CSV contract).
 #include <functional>
 
 #include "ephemeris/ephemeris_model.hpp"

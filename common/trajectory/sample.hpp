@@ -1,5 +1,5 @@
 #pragma once
-// One row of a trajectory (DESIGN §12 CSV contract): time, attitude q_B_I, body rate w_B (rad/s), control
+// One row of a trajectory (docs/design.md §12 CSV contract): time, attitude q_B_I, body rate w_B (rad/s), control
 // torque on the body (N·m), ECI position/velocity (m, m/s), unit sun vector s_I and the sunlit flag.
 #include <vector>
 

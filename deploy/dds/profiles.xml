@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- iss-gnc DDS QoS (DESIGN §2). Every topic has a writer profile "w.<topic>" and a reader profile "r.<topic>";
+<!-- iss-gnc DDS QoS (docs/design.md §2). Every topic has a writer profile "w.<topic>" and a reader profile "r.<topic>";
      both sides set reliability, durability and history explicitly (Fast DDS defaults differ between them).
      Keyed topics (ground/ack by command id, thermal/alarm by alarm id, rendezvous by request id, system/health by
      service) also set resourceLimitsQos: Fast DDS's default max_instances is 10 per writer and per reader, so the
@@ -131,7 +131,7 @@
 
     <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states -->
     <data_writer profile_name="w.ground_ack">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>512</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>2048</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="r.ground_ack">

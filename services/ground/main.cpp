@@ -1,4 +1,4 @@
-// gnc-ground: the operator's tool on the GN&C bus (DESIGN §11, contract). Sends ground/command and follows
+// gnc-ground: the operator's tool on the GN&C bus (docs/design.md §11, contract). Sends ground/command and follows
 // its ground/ack lifecycle; watches alarms, thermal status, plans and service health.
 // Exit codes: 0 success (COMPLETED, or ACCEPTED without --wait), 1 REJECTED/FAILED/ABORTED, 2 bad usage,
 // 3 timeout or nobody listening.
@@ -202,7 +202,7 @@ int run_listing(const Common& c, bool plans, double listen_s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"gnc-ground: command the GN&C services and watch them (DESIGN §11)", "gnc-ground"};
+  CLI::App app{"gnc-ground: command the GN&C services and watch them (docs/design.md §11)", "gnc-ground"};
   app.require_subcommand(1);
   Common c;
   app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200))->capture_default_str();

@@ -1,4 +1,4 @@
-// gnc-analyze end to end: the DESIGN §12 contract (JSON keys, CSV header) and bad-input handling
+// gnc-analyze end to end: the docs/design.md §12 contract (JSON keys, CSV header) and bad-input handling
 // (one clear line naming the file/line or option, exit code 2).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -155,7 +155,7 @@ TEST(AnalyzeCli, HelpOnEverySubcommand) {
   }
 }
 
-// `plan` (DESIGN §12): the OPM beats the eigenaxis, the closed-loop flight ends on −XVV, the trajectory CSV has the
+// `plan` (docs/design.md §12): the OPM beats the eigenaxis, the closed-loop flight ends on −XVV, the trajectory CSV has the
 // contract header and `ssv` reads it, and the JSON `model` block carries what a re-check needs.
 TEST(AnalyzeCli, PlanOpmContract) {
   const std::string csv = (std::filesystem::temp_directory_path() / ("gnc_cli_plan_" + std::to_string(::getpid()) + ".csv")).string();
@@ -185,7 +185,7 @@ TEST(AnalyzeCli, PlanRejectsBadRequestsInOneLine) {
   expect_rejected("plan --algorithm opm --to +ZVV", "+ZVV");
 }
 
-// `beta-sweep` of the eigenaxis yaw flip: the DESIGN §12 contract, one row per β from −75° to 75° in 5° steps.
+// `beta-sweep` of the eigenaxis yaw flip: the docs/design.md §12 contract, one row per β from −75° to 75° in 5° steps.
 TEST(AnalyzeCli, BetaSweepContract) {
   const nlohmann::json j = run_json("beta-sweep --algorithm eigenaxis --from +XVV --to -XVV --beta-min -75 --beta-max 75 --step 5");
   ASSERT_EQ(j["betas"].size(), 31u);
@@ -196,7 +196,7 @@ TEST(AnalyzeCli, BetaSweepContract) {
   }
 }
 
-// `montecarlo` (DESIGN §12): N closed-loop flights of one plan under dispersed truth; statistics consistent with
+// `montecarlo` (docs/design.md §12): N closed-loop flights of one plan under dispersed truth; statistics consistent with
 // the per-run values, the dispersions inside their bounds, progress on stderr, identical output for the same seed.
 TEST(AnalyzeCli, MonteCarloContractAndReproducibility) {
   const std::string args = "montecarlo --algorithm opm --from +XVV --to -XVV --beta-deg 0 --nodes 40 --runs 3 --seed 7";

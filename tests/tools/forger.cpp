@@ -169,13 +169,16 @@ struct Options {
   long count = 1000;
   double rate_hz = 2000.0;  // samples per second per topic (at most)
   double ack_wait_s = 2.0;
+  double match_timeout_s = 20.0;  // how long to wait for the readers (and, commands, the ack writers) to match
 };
 
 template <typename T, typename PubSub, typename Make>
 nlohmann::json forge_topic(bus::Bus& bus, const bus::TopicSpec& spec, const Options& o, Clock0& clock, Make make) {
   bus::Writer<T, PubSub> writer(bus, spec);
   const long batch = std::string(spec.name) == bus::kPlanManeuver.name ? 1 : 20;
-  const bool matched = writer.wait_for_readers(1, std::chrono::seconds(20));
+  // The forger's own clock reader matches its ephemeris/state writer: not a victim.
+  const int own = std::string(spec.name) == bus::kEphemerisState.name ? 1 : 0;
+  const bool matched = writer.wait_for_readers(1 + own, std::chrono::milliseconds(long(o.match_timeout_s * 1000)));
   std::map<std::string, long> by_kind;
   long written = 0, unacknowledged_batches = 0;
   const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
@@ -196,7 +199,7 @@ nlohmann::json forge_topic(bus::Bus& bus, const bus::TopicSpec& spec, const Opti
     std::this_thread::sleep_until(next);
   }
   if (!writer.wait_for_acknowledgments(std::chrono::milliseconds(10000))) ++unacknowledged_batches;
-  return {{"topic", std::string(spec.name)}, {"matched", matched}, {"readers", writer.matched()}, {"written", written},
+  return {{"topic", std::string(spec.name)}, {"matched", matched}, {"readers", writer.matched() - own}, {"written", written},
           {"unacknowledged_batches", unacknowledged_batches}, {"by_kind", by_kind}};
 }
 
@@ -211,7 +214,7 @@ int forge_samples(const Options& o) {
       clock.seen = true;
     }
   });
-  const auto until = Clock::now() + std::chrono::seconds(30);
+  const auto until = Clock::now() + std::chrono::milliseconds(long(o.match_timeout_s * 1500));
   while (Clock::now() < until) {
     {
       std::lock_guard lock(clock.mutex);
@@ -291,11 +294,12 @@ int forge_commands(const Options& o) {
     reason_of[id] = a.reason().to_string();
   });
   bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType> writer(bus, bus::kGroundCommand);
-  writer.wait_for_readers(3, std::chrono::seconds(20));
-  acks.wait_for_writers(3, std::chrono::seconds(20));
+  const auto match_timeout = std::chrono::milliseconds(long(o.match_timeout_s * 1000));
+  const bool matched = writer.wait_for_readers(3, match_timeout);
+  acks.wait_for_writers(3, match_timeout);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::map<std::string, long> by_kind;
-  long empty_sent = 0;
+  long empty_sent = 0, unacknowledged_batches = 0;
   const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
   auto next = Clock::now();
   for (long i = 0; i < o.count; ++i) {
@@ -308,7 +312,7 @@ int forge_commands(const Options& o) {
     }
     writer.write(f.command);
     ++by_kind[f.what];
-    if (i % 16 == 15) writer.wait_for_acknowledgments(std::chrono::milliseconds(5000));
+    if (i % 16 == 15 && !writer.wait_for_acknowledgments(std::chrono::milliseconds(500))) ++unacknowledged_batches;
     next += std::chrono::duration_cast<Clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
@@ -328,9 +332,9 @@ int forge_commands(const Options& o) {
     const std::string& r = reason_of[id];
     if (reasons.size() < 40 && !reasons.contains(bus::printable(r))) reasons[bus::printable(r)] = bus::printable(id);
   }
-  std::cout << nlohmann::json{{"mode", "commands"}, {"sent", o.count}, {"tracked", sent_at.size()},
+  std::cout << nlohmann::json{{"mode", "commands"}, {"matched", matched}, {"readers", writer.matched()}, {"sent", o.count}, {"tracked", sent_at.size()},
                               {"terminal", terminal_after_s.size()}, {"terminal_within_2s", within}, {"worst_s", worst},
-                              {"empty_id_sent", empty_sent}, {"empty_id_rejections", empty_id_rejections},
+                              {"empty_id_sent", empty_sent}, {"unacknowledged_batches", unacknowledged_batches}, {"empty_id_rejections", empty_id_rejections},
                               {"missing", missing}, {"by_kind", by_kind}, {"reasons", reasons}}
                    .dump()
             << std::endl;
@@ -347,6 +351,8 @@ int main(int argc, char** argv) {
   app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles");
   app.add_option("--count", o.count, "Samples per topic (samples) or commands (commands)")->check(CLI::Range(1L, 1000000L));
   app.add_option("--rate-hz", o.rate_hz, "At most this many samples per second")->check(CLI::Range(1.0, 1e6));
+  app.add_option("--match-timeout-s", o.match_timeout_s, "Wall seconds to wait for the services to match")
+      ->check(CLI::Range(0.0, 120.0));
   app.add_option("--ack-wait-s", o.ack_wait_s, "commands: wall seconds to wait for acks after the last one")->check(CLI::Range(0.0, 60.0));
   gnc::runtime::add_security_options(app, o.security);
   CLI11_PARSE(app, argc, argv);

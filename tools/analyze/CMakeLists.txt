@@ -1,4 +1,4 @@
-# gnc-analyze: the offline CLI (DESIGN §12) over the same libraries the services use. No DDS.
+# gnc-analyze: the offline CLI (docs/design.md §12) over the same libraries the services use. No DDS.
 add_executable(gnc-analyze
   main.cpp
   options.cpp

@@ -54,7 +54,7 @@ void run(GlobalOptions& global, BetaYearArgs a, const CLI::App& sub) {
   const ephem::CircularOrbit orbit(p);
   const double beta_star = ephem::beta_star_rad(p.earth.radius_m, p.altitude_m);
   const double beta_star_deg = math::rad_to_deg(beta_star);
-  // LVLH hold sun rate n cos β falls below the rate threshold above this |β| (DESIGN §6 item 5).
+  // LVLH hold sun rate n cos β falls below the rate threshold above this |β| (docs/design.md §6 item 5).
   const double n_deg_per_min = math::rad_to_deg(orbit.mean_motion_rad_per_s()) * 60.0;
   const double hold_rate_limit_deg =
       math::rad_to_deg(std::acos(std::min(1.0, cfg.thermal.min_avg_rate_deg_per_min / n_deg_per_min)));

@@ -73,7 +73,7 @@ void add_ephemeris_command(CLI::App& app, GlobalOptions& global) {
   auto args = std::make_shared<EphemerisArgs>();
   CLI::App* sub = app.add_subcommand("ephemeris", "Beta angle, critical beta and eclipse fraction for one sun/orbit geometry");
   auto* gamma = add_number(sub, "--gamma-deg", args->gamma_deg, -360.0, 360.0, "Solar longitude Γ, deg");
-  auto* utc = sub->add_option("--utc", args->utc, "UTC date (ISO-8601); Γ from the DESIGN §7 almanac");
+  auto* utc = sub->add_option("--utc", args->utc, "UTC date (ISO-8601); Γ from the docs/design.md §7 almanac");
   gamma->excludes(utc);
   utc->excludes(gamma);
   add_number(sub, "--raan-deg", args->raan_deg, -360.0, 360.0, "Right ascension of the ascending node Ω, deg")->required();

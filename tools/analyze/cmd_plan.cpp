@@ -1,4 +1,4 @@
-// `plan` and `beta-sweep` (DESIGN §12): eigenaxis, OPM or TCOPM for a maneuver in the synthetic geometry of
+// `plan` and `beta-sweep` (docs/design.md §12): eigenaxis, OPM or TCOPM for a maneuver in the synthetic geometry of
 // --beta-deg, screened like a plan before it flies (closed loop through the actuator simulator's core, SSV
 // metrics, mesh check); `beta-sweep` re-flies the plan's LVLH-relative attitude history under each β's sun.
 #include <atomic>
@@ -125,7 +125,7 @@ nlohmann::json model_json(const config::IssConfig& cfg, const spacecraft::Spacec
             {"mu_m3_per_s2", cfg.orbit.earth.mu_m3_per_s2},
             {"earth_radius_m", cfg.orbit.earth.radius_m},
             {"period_s", eph.orbit().period_s()}}},
-          {"sun", {{"geometry", "synthetic-beta (DESIGN 7)"}, {"beta_deg", beta_deg},
+          {"sun", {{"geometry", "synthetic-beta (docs/design.md §7)"}, {"beta_deg", beta_deg},
                    {"sun_eci", {s0.sun_I.x(), s0.sun_I.y(), s0.sun_I.z()}}}},
           {"aero",
            {{"rho0_kg_per_m3", cfg.aero.rho0_kg_per_m3}, {"drag_coefficient", cfg.aero.drag_coefficient},
@@ -427,7 +427,7 @@ void add_plan_command(CLI::App& app, GlobalOptions& global) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* sub = app.add_subcommand("plan", "Plan and screen an eigenaxis, OPM or TCOPM maneuver");
   add_common(sub, *args);
-  sub->add_option("--trajectory-out", args->trajectory_out, "Write the planned trajectory CSV (DESIGN 12)");
+  sub->add_option("--trajectory-out", args->trajectory_out, "Write the planned trajectory CSV (docs/design.md §12)");
   sub->add_flag("--no-mesh-check", args->no_mesh_check, "Skip the doubled-mesh re-solve");
   sub->callback([&global, args, sub] { run_plan(global, *args, *sub); });
 }

@@ -1,4 +1,4 @@
-// `rendezvous`: strategies of the Kuzmak linear model (seed 002, DESIGN §10, §12).
+// `rendezvous`: strategies of the Kuzmak linear model (seed 002, docs/design.md §10, §12).
 #include "cmd_rendezvous.hpp"
 
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// `gnc-analyze rendezvous --case FILE.json [--split ALPHA] [--optimal [--cap-mps X]] [--json]` (DESIGN §12):
+// `gnc-analyze rendezvous --case FILE.json [--split ALPHA] [--optimal [--cap-mps X]] [--json]` (docs/design.md §12):
 // rendezvous strategies of seed 002 over gnc_rendezvous — solve at given points or search windows, split the
 // first maneuver, or the Ipopt constrained optimum, each validated by nonlinear propagation.
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// `screen-hold`: SSV screening of an LVLH attitude hold over a beta sweep (synthetic geometry of DESIGN §7,
+// `screen-hold`: SSV screening of an LVLH attitude hold over a beta sweep (synthetic geometry of docs/design.md §7,
 // starting at orbit noon). The physics reference for the maneuver screenings: in a hold the sun moves at
 // n cos β in the body frame, so high |β| fails the rate test even without maneuvering.
 #include <cmath>

@@ -1,4 +1,4 @@
-// `ssv --trajectory FILE`: both SSV metrics of a trajectory CSV (DESIGN §6, §12).
+// `ssv --trajectory FILE`: both SSV metrics of a trajectory CSV (docs/design.md §6, §12).
 #include <iostream>
 
 #include "commands.hpp"
@@ -12,7 +12,7 @@ namespace gnc::analyze {
 void add_ssv_command(CLI::App& app, GlobalOptions& global) {
   auto path = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("ssv", "Static-sun-vector metrics (rate and dwell tests) of a trajectory CSV");
-  sub->add_option("--trajectory", *path, "Trajectory CSV (DESIGN §12 header); only t, q, sun, sunlit are read")->required();
+  sub->add_option("--trajectory", *path, "Trajectory CSV (docs/design.md §12 header); only t, q, sun, sunlit are read")->required();
   sub->callback([&global, path] {
     const auto& thresholds = global.config().thermal;
     const auto traj = trajectory::read_csv_file(*path, trajectory::CsvColumns::kSsvOnly);

@@ -1,4 +1,4 @@
-// gnc-analyze: offline analyses over the iss-gnc models (DESIGN §12). Exit codes: 0 success, 2 bad input.
+// gnc-analyze: offline analyses over the iss-gnc models (docs/design.md §12). Exit codes: 0 success, 2 bad input.
 #include <iostream>
 
 #include "cli_error.hpp"

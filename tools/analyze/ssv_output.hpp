@@ -1,5 +1,5 @@
 #pragma once
-// The SSV report in the DESIGN §12 JSON keys, and as readable lines.
+// The SSV report in the docs/design.md §12 JSON keys, and as readable lines.
 #include <ostream>
 
 #include <nlohmann/json.hpp>

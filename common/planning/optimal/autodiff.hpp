@@ -1,5 +1,5 @@
 #pragma once
-// Forward-mode automatic differentiation types of the collocation (DESIGN §8 "exact sparse first and second
+// Forward-mode automatic differentiation types of the collocation (docs/design.md §8 "exact sparse first and second
 // derivatives"): Eigen's unsupported AutoDiffScalar with fixed-size derivative vectors, nested once for the
 // Hessian. Each collocation point's function has kPointInputs inputs (q_B_I, scaled w_B), so a point costs one
 // first-order pass for its Jacobian and one nested pass for its Lagrangian Hessian block.

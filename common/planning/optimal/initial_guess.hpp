@@ -1,5 +1,5 @@
 #pragma once
-// Initial guesses of the OPM (DESIGN §8 multi-start): any attitude path q_B_L(t) becomes a primal point — q_B_I
+// Initial guesses of the OPM (docs/design.md §8 multi-start): any attitude path q_B_L(t) becomes a primal point — q_B_I
 // on the grid (sign-continuous from the fixed q_0), w_B and ẇ_B by central differences of the path (a guess,
 // not a derivative of the NLP), controls by inverse dynamics split into u⁺/u⁻. Paths offered: the eigenaxis
 // both ways round, and the eigenaxis with a roll or pitch excursion A sin(π τ) (perturbed starts).

@@ -1,5 +1,5 @@
 #pragma once
-// Monte Carlo of a plan flown closed loop (DESIGN §12 `montecarlo`, issue 5 item 3): the plan is solved once on
+// Monte Carlo of a plan flown closed loop (docs/design.md §12 `montecarlo`, issue 5 item 3): the plan is solved once on
 // the nominal model; each run flies it through the actuator simulator's core with a dispersed *truth* model
 // and a dispersed initial state, and records the propellant and both SSV metrics of the flown path.
 //

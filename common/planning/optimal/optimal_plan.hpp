@@ -19,7 +19,7 @@ class OptimalPlan {
               const ephem::EphemerisModel& ephemeris);
 
   ReferencePoint at(double t_s) const;
-  // Samples [t0, tf] every dt_s, the end included (DESIGN §12 CSV rows; tau_B = planned control torque).
+  // Samples [t0, tf] every dt_s, the end included (docs/design.md §12 CSV rows; tau_B = planned control torque).
   trajectory::Trajectory sample(double dt_s) const;
 
   double t0_s() const { return tr_->t0_s(); }

@@ -40,7 +40,7 @@ void validate_request(const PlanRequest& r, const spacecraft::SpacecraftModel& m
   if (!std::isfinite(r.start.t_s)) reject("start time must be finite");
   const double period = ephemeris.orbit().period_s();
   if (!std::isfinite(r.duration_s) || !(r.duration_s > 0.0)) reject("duration must be positive and finite");
-  // DESIGN §8: "≤ one orbit (default 93 min)" — the 93 min default is the 92.87-min period rounded to the
+  // docs/design.md §8: "≤ one orbit (default 93 min)" — the 93 min default is the 92.87-min period rounded to the
   // minute, so the limit is one orbit plus that rounding (60 s).
   if (r.duration_s > period + kOrbitRoundingSlack_s)
     reject("duration " + std::to_string(r.duration_s / 60.0) + " min is longer than one orbit (" +

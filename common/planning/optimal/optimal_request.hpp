@@ -1,5 +1,5 @@
 #pragma once
-// What the fuel-optimal planners (OPM, TCOPM; DESIGN §8) are asked to do: the request struct of the
+// What the fuel-optimal planners (OPM, TCOPM; docs/design.md §8) are asked to do: the request struct of the
 // library's API. Plain values, validated by validate_request() (a bad request throws std::invalid_argument
 // with one line naming what is wrong).
 #include <atomic>
@@ -14,13 +14,13 @@ namespace gnc::planning::optimal {
 enum class Algorithm { kOpm, kTcopm };
 const char* to_string(Algorithm algorithm);  // "opm", "tcopm"
 
-// The operational attitude envelope (DESIGN §8). Both limits apply at every collocation point.
+// The operational attitude envelope (docs/design.md §8). Both limits apply at every collocation point.
 struct AttitudeEnvelope {
   double max_nadir_tilt_deg = 45.0;               // angle between body +z and nadir; ≥ 180 disables
   double max_rate_rel_lvlh_deg_per_s = 0.2;       // |w_B − R_B_I w_LI_I|
 };
 
-// TCOPM thermal constraint (seed 000; DESIGN §6, §8): over every fully sunlit window of `window_min`, the sun
+// TCOPM thermal constraint (seed 000; docs/design.md §6, §8): over every fully sunlit window of `window_min`, the sun
 // must turn in the body by at least `min_angle_deg` + `margin_deg`.
 struct ThermalConstraint {
   double window_min = 20.0;
@@ -37,7 +37,7 @@ struct ThermalConstraint {
   bool stop_at_opm_bound = true;
 };
 
-// When the maneuver starts: the first orbit noon at or after `t_s` (DESIGN §8 default), or exactly `t_s`.
+// When the maneuver starts: the first orbit noon at or after `t_s` (docs/design.md §8 default), or exactly `t_s`.
 struct StartTime {
   enum class Kind { kOrbitNoon, kAt };
   Kind kind = Kind::kOrbitNoon;
@@ -48,7 +48,7 @@ struct SolverSettings {
   double tolerance = 1e-7;                 // Ipopt `tol` (scaled NLP)
   double acceptable_tolerance = 1e-5;
   int max_iterations = 1500;
-  int threads = 2;                         // parallel starts (DESIGN §8: "on the available cores")
+  int threads = 2;                         // parallel starts (docs/design.md §8: "on the available cores")
   int perturbed_starts_per_direction = 1;  // besides the two eigenaxis starts
   double perturbation_deg = 20.0;          // amplitude of the perturbed guesses' roll/pitch excursion
   double agreement_fraction = 0.01;        // starts within 1 % of the best propellant "agree"
@@ -77,7 +77,7 @@ struct PlanRequest {
 };
 
 // Throws std::invalid_argument for: non-finite or zero quaternions, duration ≤ 0 or longer than one orbit (plus
-// 60 s: the DESIGN default of 93 min is the 92.87-min period rounded to the minute),
+// 60 s: the starting design's default of 93 min is the 92.87-min period rounded to the minute),
 // fewer than 4 segments, non-positive or non-finite torque bounds, an envelope that the boundary attitudes
 // violate or that cannot be met (negative tilt, rate limit ≤ 0), thermal windows longer than the maneuver, a
 // non-positive thread count.

@@ -1,5 +1,5 @@
 #pragma once
-// Screening after every solve (DESIGN §8, issue 5 item 2): the plan flown closed loop through the actuator
+// Screening after every solve (docs/design.md §8, issue 5 item 2): the plan flown closed loop through the actuator
 // simulator's core (PWM thrusters, controller, same dynamics), both SSV metrics along the planned and the flown
 // path, the β sweep −75°..75° (seed Figs 9–10: the same LVLH-relative attitude history under each β's sun), and
 // the mesh check (re-solved at twice the segments; propellant must move < 1 %).
@@ -58,7 +58,7 @@ struct BetaSweepRange {
 };
 
 // The LVLH-relative attitude history q_B_L(t), t ∈ [t0, tf], re-flown from the same orbit-noon offset in the
-// synthetic geometry of each β (DESIGN §7), sampled every dt_s.
+// synthetic geometry of each β (docs/design.md §7), sampled every dt_s.
 std::vector<BetaSweepRow> beta_sweep(const std::function<math::Quat(double t_s)>& q_B_L_at, double t0_s, double tf_s,
                                      const ephem::EphemerisModel& ephemeris, const thermal::SsvThresholds& thresholds,
                                      const BetaSweepRange& range = {}, double dt_s = 10.0);

@@ -1,5 +1,5 @@
 #pragma once
-// The fuel-optimal planners' entry points (DESIGN §8): a PlanRequest in, a PlanResult out.
+// The fuel-optimal planners' entry points (docs/design.md §8): a PlanRequest in, a PlanResult out.
 //
 // OPM: solved from every standard start (eigenaxis both ways round + perturbed guesses) in parallel threads;
 // the cheapest converged solution is kept, and the result says how many starts reached it (within

@@ -1,5 +1,5 @@
 #pragma once
-// One Ipopt solve of one transcription (DESIGN §8 options: MUMPS, adaptive μ, exact Hessian).
+// One Ipopt solve of one transcription (docs/design.md §8 options: MUMPS, adaptive μ, exact Hessian).
 #include <atomic>
 #include <string>
 

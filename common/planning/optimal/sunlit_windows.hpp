@@ -1,5 +1,5 @@
 #pragma once
-// The TCOPM's thermal windows (DESIGN §8), known before solving because eclipse depends on the orbit position
+// The TCOPM's thermal windows (docs/design.md §8), known before solving because eclipse depends on the orbit position
 // only: every window [t_a, t_a + W] inside the maneuver that is entirely sunlit, with t_a on every collocation
 // point plus the sunlit-span edges (eclipse exit, eclipse entry − W), so the windows the screening will see
 // between points are bracketed by constrained ones.

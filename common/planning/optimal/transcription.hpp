@@ -1,5 +1,5 @@
 #pragma once
-// Hermite–Simpson transcription of the OPM/TCOPM (DESIGN §8), separated form.
+// Hermite–Simpson transcription of the OPM/TCOPM (docs/design.md §8), separated form.
 //
 // Time is scaled, τ = (t − t0)/T ∈ [0, 1], N segments of width h = 1/N; points j = 0..2N alternate node, midpoint,
 // node. Per point the variables are

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Integration tests of the real GN&C service graph (DESIGN §14): deploy/gnc-launch starts the services of
+"""Integration tests of the real GN&C service graph (docs/design.md §14): deploy/gnc-launch starts the services of
 deploy/graph/default.json on a private DDS domain, gnc-ground --json drives them, the tests assert on what the
 ground sees (acks, plans, alarms, attitude and thermal telemetry, liveliness).
 
@@ -114,7 +114,7 @@ def kill_group(pid, sig):
 # ---------------------------------------------------------------------------------------------- geometry
 
 def quat_from_ypr(yaw_deg, pitch_deg, roll_deg):
-    """Hamilton q_B_L (w, x, y, z) of LVLH yaw-pitch-roll, 3-2-1 sequence (DESIGN §4): q = qz(yaw) qy(pitch) qx(roll)."""
+    """Hamilton q_B_L (w, x, y, z) of LVLH yaw-pitch-roll, 3-2-1 sequence (docs/design.md §4): q = qz(yaw) qy(pitch) qx(roll)."""
     y, p, r = (math.radians(a) / 2 for a in (yaw_deg, pitch_deg, roll_deg))
     cy, sy, cp, sp, cr, sr = math.cos(y), math.sin(y), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
     return (cy * cp * cr + sy * sp * sr,
@@ -353,7 +353,7 @@ class Case:
         service the command is for may not have matched yet and the (volatile) command is lost: no ack ever
         comes (a gnc-ground bug, reported). Such a command is sent again with the *same* id after LOST_AFTER_S
         wall seconds without any ack in the background watch, up to ATTEMPTS sends -- safe, since duplicate ids
-        are ignored (DESIGN §11) -- and every resend is logged."""
+        are ignored (docs/design.md §11) -- and every resend is logged."""
         argv = self.ground_argv(*args, "--id", cmd_id, timeout_s=timeout_s)
         for attempt in range(1, ATTEMPTS + 1):
             self.seq += 1
@@ -524,7 +524,7 @@ def case_eigenaxis(c):
     Why alarms before the start do not count: in the +XVV hold at beta = 0 the sun circles the body in the X-Z
     plane at n cos(beta) = 3.87 deg/min, well above the 1.67 deg/min rate limit, so a hold raises no rate alarm;
     but it crosses the same 16.7-deg cones every orbit (~8.6 min of each sunlit pass: 33.4 deg / 3.87 deg/min),
-    and the cone dwell is accumulated from the start of the hold (DESIGN §6 item 3), so a hold of more than about
+    and the cone dwell is accumulated from the start of the hold (docs/design.md §6 item 3), so a hold of more than about
     two orbits raises an actual *dwell* alarm of its own. The graph holds +XVV for well under a minute of sim time
     here, but any alarm raised before the maneuver starts (or attributed to the hold) is the hold's, not the
     maneuver's."""
@@ -956,7 +956,7 @@ def case_tcopm(c):
     maneuver is constrained; in an LVLH hold the sun moves in the body at n cos(beta) = 3.87 x 0.259 = 1.0 deg/min,
     below the 1.67 deg/min limit, so only a maneuver that keeps the sun moving can pass. The hold before the start
     raises rate alarms of its own (the monitor attributes them to the hold's context and resets its windows when the
-    maneuver starts, DESIGN §6): only alarms of the maneuver count. Asserted:
+    maneuver starts, docs/design.md §6): only alarms of the maneuver count. Asserted:
     - the TCOPM is planned (PLAN_READY), its plan published before EXECUTING with a predicted rate verdict of pass
       (the planner's closed-loop screening: min sunlit 20-min average >= 1.67 deg/min) and flies to COMPLETED at the
       plan's end;

@@ -747,7 +747,7 @@ def case_bad_monitor():
 
 
 def case_default_graph():
-    """deploy/graph/default.json starts DESIGN §2's services (fakes under their names) with the right args, each
+    """deploy/graph/default.json starts docs/design.md §2's services (fakes under their names) with the right args, each
     with the launch's state dir, and gnc-ground (the fake monitor) as the liveliness monitor."""
     with Box("default-graph") as box:
         bin_dir = os.path.join(box.tmp, "bin")

@@ -3,7 +3,9 @@
 permissions (generated from deploy/graph/topology.json) allow.
 
 The graph runs secured (the launcher's default) holding +XVV in lockstep. Then, from separate processes:
-- unauthenticated participants (`--insecure`, i.e. no credentials at all): a ground command gets no ack and
+- unauthenticated participants (`--insecure`, i.e. no credentials at all): gnc-test-forger writes 1000 samples on
+  each of ephemeris/state, attitude/command, attitude/state, thermal/status, plan/maneuver and 1000 ground
+  commands: no reader matches, no command is acked, no service refuses (i.e. sees) anything; a ground command gets no ack and
   gnc-ground finds no service listening; a reader of attitude/state receives nothing; writers of attitude/command
   and attitude/state (bench_bus_latency as a rogue) match no reader;
 - a participant whose identity and permissions come from another CA (a second PKI made by the same script, same
@@ -41,6 +43,7 @@ Runs on the harness of tests/integration/graph/test_graph.py (private domain, cl
 """
 import json
 import os
+import re
 import signal
 import time
 import subprocess
@@ -91,6 +94,30 @@ def case_outsiders(c):
                           "--pong-topic", "ephemeris/state", "--match-timeout-s", "5", "--quiet"])
         g.log(f"unauthenticated {topic} writer: exit {rc}: {out.strip()[-160:]}")
         g.check(rc == 3 and "no pong matched" in out, f"an unauthenticated {topic} writer matched (exit {rc})")
+
+    # a rogue with no credentials writing every input topic: forged samples and commands reach nobody
+    forger = os.path.join(c.bin_dir, "gnc-test-forger")
+    health0 = {h["service"]: h for h in c.health_samples()}
+    for mode, count in (("samples", 1000), ("commands", 1000)):
+        p = subprocess.run([forger, mode, *dom, "--insecure", "--count", str(count), "--match-timeout-s", "3",
+                            "--ack-wait-s", "2"], capture_output=True, text=True, env=c.env, timeout=120)
+        g.check(p.returncode == 0, f"the rogue forger ({mode}) failed: {p.stderr[-300:]}")
+        s = json.loads(p.stdout.strip().splitlines()[-1])
+        if mode == "samples":
+            g.log("unauthenticated forger: " + ", ".join(f"{t['topic']} {t['written']} written, {t['readers']} readers"
+                                                      for t in s["topics"]))
+            g.check(all(t["readers"] == 0 and not t["matched"] for t in s["topics"]), f"a rogue writer matched: {s}")
+        else:
+            g.log(f"unauthenticated commands: {s['sent']} sent, {s['readers']} readers, {s['terminal']} acked")
+            g.check(s["readers"] == 0 and s["terminal"] == 0 and s["empty_id_rejections"] == 0,
+                    f"a rogue command reached a service: {s}")
+    health1 = {h["service"]: h for h in c.health_samples()}
+    for svc, h in health1.items():
+        before = health0.get(svc, {})
+        g.check(h.get("samples_refused", 0) == before.get("samples_refused", 0),
+                f"{svc} saw rogue samples: {before.get('refusals')} -> {h.get('refusals')}")
+        g.check(h.get("commands_rejected", 0) == before.get("commands_rejected", 0),
+                f"{svc} rejected commands while only the rogue sent some")
 
     # an identity from another CA, with the very same subject names
     with tempfile.TemporaryDirectory(prefix="rogue-pki-") as rogue:
@@ -241,7 +268,7 @@ def case_fuzz(c):
 
     # Malformed ground commands through the wire type.
     t0 = time.monotonic()
-    p = subprocess.run([forger, "commands", *dom, "--count", "2000", "--rate-hz", "200", "--ack-wait-s", "3"],
+    p = subprocess.run([forger, "commands", *dom, "--count", "2000", "--rate-hz", "100", "--ack-wait-s", "3"],
                        capture_output=True, text=True, env=c.env, timeout=WATCHDOG_S)
     g.check(p.returncode == 0, f"the command forger failed: {p.stderr[-500:]}")
     cmds = json.loads(p.stdout.strip().splitlines()[-1])
@@ -261,7 +288,8 @@ def case_fuzz(c):
     # Nobody died, the vehicle never moved, and the operator still commands.
     pids1 = c.pids()
     g.check(all(pids1[n] == pids0[n] for n in pids0), f"a service restarted during the fuzz: {pids0} -> {pids1}")
-    g.check("restart" not in c.launcher_output().lower(), "the launcher restarted a service during the fuzz")
+    g.check(not re.search(r"^\[launcher\] .* (exited|killed|restarting)", c.launcher_output(), re.M),
+            "a service exited or was restarted during the fuzz:\n" + c.launcher_output()[-2000:])
     worst = max(e["attitude_error_deg"] for e in w.events("attitude"))
     g.check(worst <= 0.5, f"the vehicle left its hold during the fuzz: tracking error {worst:.3f} deg")
     rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)

@@ -11,7 +11,7 @@ TEST(Orbit, CircularTwoBodyInvariants) {
   const ephem::CircularOrbit orbit(p);
   const double a = p.earth.radius_m + p.altitude_m;
   EXPECT_NEAR(orbit.mean_motion_rad_per_s(), std::sqrt(p.earth.mu_m3_per_s2 / (a * a * a)), 1e-15);
-  EXPECT_NEAR(orbit.period_s() / 60.0, 92.87, 0.01);  // DESIGN §5 reference magnitude
+  EXPECT_NEAR(orbit.period_s() / 60.0, 92.87, 0.01);  // docs/design.md §5 reference magnitude
   for (double t = 0; t < 20000; t += 777) {
     const auto s = orbit.state(t);
     EXPECT_NEAR(s.r_I.norm(), a, 1e-6);

@@ -7,6 +7,7 @@
 using namespace gnc::lockstep;
 using Clock = LockstepBarrier::Clock;
 using std::chrono::milliseconds;
+using std::chrono::seconds;
 
 namespace {
 
@@ -106,6 +107,30 @@ TEST(LockstepBarrier, LostOptionalPeerIsDroppedAtOnce) {
   b.published(2, kT0 + milliseconds(1));
   EXPECT_EQ(b.counters().timeouts, 0u);
   EXPECT_NE(b.describe_wait().find("thermal not waited for (liveliness LOST)"), std::string::npos) << b.describe_wait();
+}
+
+TEST(LockstepBarrier, SilentOptionalPeerCostsOneTimeoutNotOnePerTick) {
+  LockstepBarrier b = graph();
+  b.published(1, kT0);
+  b.on_answer("actuator", 1);
+  b.on_answer("planner", 1);
+  EXPECT_TRUE(b.timed_out(kT0 + seconds(11), 10.0)) << "thermal alive but silent";
+  b.published(2, kT0 + seconds(11));  // the clock moves on without it
+  EXPECT_EQ(b.counters().timeouts, 1u);
+  EXPECT_EQ(b.counters().peers_dropped, 1u);
+  b.on_answer("actuator", 2);
+  b.on_answer("planner", 2);
+  EXPECT_TRUE(b.ready()) << "the silent thermal monitor is no longer waited for: " << b.describe_wait();
+  b.published(3, kT0 + seconds(11));
+  EXPECT_EQ(b.counters().timeouts, 1u);
+  b.on_answer("thermal", 1);  // it speaks again: waited for from now on
+  b.on_answer("actuator", 3);
+  b.on_answer("planner", 3);
+  EXPECT_FALSE(b.ready());
+  EXPECT_EQ(b.awaited_peers(), (std::vector<std::string>{"thermal"}));
+  b.on_answer("thermal", 3);
+  EXPECT_TRUE(b.ready());
+  EXPECT_EQ(b.counters().peers_dropped, 1u) << "a required peer is never dropped";
 }
 
 TEST(LockstepBarrier, PeerBackIsWaitedForOnlyAfterItAnsweredOnce) {

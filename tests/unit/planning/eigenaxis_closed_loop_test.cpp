@@ -16,7 +16,7 @@ using math::Vec3;
 
 namespace {
 
-constexpr double kDt = 0.1;  // 10 Hz (DESIGN §3 default)
+constexpr double kDt = 0.1;  // 10 Hz (docs/design.md §3 default)
 
 // How much the ideal propellant can move when the body rides anywhere inside the min-on-time deadband box
 // instead of on the reference (attitude_controller.hpp: |θ_i| ≲ θ_db,i). The offset rotates the needed

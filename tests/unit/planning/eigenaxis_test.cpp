@@ -1,4 +1,4 @@
-// Eigenaxis baseline (DESIGN §8): geometry, boundary conditions, kinematic consistency, inverse dynamics.
+// Eigenaxis baseline (docs/design.md §8): geometry, boundary conditions, kinematic consistency, inverse dynamics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,7 +135,7 @@ TEST(Eigenaxis, RateProfileIsContinuousAboutAFixedBodyAxis) {
 
 TEST(Eigenaxis, RatesAndAccelerationsAreTheDerivativesOfTheAttitude) {
   // Independent check of the kinematics: central differences of q_B_I give w_B
-  // (q(t+h) q(t−h)⁻¹ = exp(−2h w_B) in the DESIGN §4 convention), and of w_B give ẇ_B. Truncation is
+  // (q(t+h) q(t−h)⁻¹ = exp(−2h w_B) in the docs/design.md §4 convention), and of w_B give ẇ_B. Truncation is
   // ~h²|ẅ|/6 ≈ 1e-14 rad/s at h = 0.01 s; q_B_I carries ~1e-14 of rounding (orbit → DCM → quaternion), which
   // the quotient over 2h turns into ≲ 1e-12 rad/s (1e-9 of |w|).
   const EigenaxisManeuver m = make(frames::q_B_L_from_ypr({10, 20, 30}), frames::q_B_L_from_ypr({-40, 5, 60}),
@@ -153,7 +153,7 @@ TEST(Eigenaxis, RatesAndAccelerationsAreTheDerivativesOfTheAttitude) {
 TEST(Eigenaxis, InverseDynamicsTorqueReproducesTheReferenceOpenLoop) {
   // Integrate J ẇ = τ_ctrl(t) + τ_gg − w × J w with this file's own integrator from the reference state
   // over spans in each phase and across a phase boundary. RK4 at h = 0.05 s on these slow, smooth torques is
-  // accurate to ~1e-16 per step; LVLH's open-loop instability (e-folding ~10 min, DESIGN §8) amplifies
+  // accurate to ~1e-16 per step; LVLH's open-loop instability (e-folding ~10 min, docs/design.md §8) amplifies
   // errors by < e over 10 min. A wrong ẇ or torque shows up as ~|Δẇ| t²/2 — 1e-9 rad needs |Δẇ| < 1e-14.
   const auto model = test::iss_model();
   const auto eph = test::beta0();
@@ -178,7 +178,7 @@ TEST(Eigenaxis, PredictedPropellantOfTheYawFlipIsAboutFourteenKilograms) {
     for (double t = m.t0_s() + 0.05; t < m.tf_s(); t += 0.1)
       midpoint += spacecraft::ideal_propellant_rate_kg_per_s(m.at(t).tau_ctrl_B, model) * 0.1;
     EXPECT_NEAR(midpoint, kg, 1e-4 * kg);
-    // DESIGN §5 sanity figure (≈ 14 kg with the defaults; roll dominates) — a sanity band, not a constant.
+    // docs/design.md §5 sanity figure (≈ 14 kg with the defaults; roll dominates) — a sanity band, not a constant.
     EXPECT_GT(kg, 12.0);
     EXPECT_LT(kg, 16.0);
     Vec3 per_axis = Vec3::Zero();

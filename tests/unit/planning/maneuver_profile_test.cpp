@@ -1,4 +1,4 @@
-// Accelerate–coast–decelerate profile (DESIGN §8).
+// Accelerate–coast–decelerate profile (docs/design.md §8).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -35,7 +35,7 @@ TEST(rendezvous_LowerBound, NeverAboveAnyStrategyThatSatisfiesTheEquations) {
 }
 
 TEST(rendezvous_LowerBound, SeedCaseValues) {
-  // Case 1: the reference is already optimal, F = |B₁ + B₃| = 34.491 + 67.207 = 101.698 (seed Table 1, DESIGN §10).
+  // Case 1: the reference is already optimal, F = |B₁ + B₃| = 34.491 + 67.207 = 101.698 (seed Table 1, docs/design.md §10).
   const auto c1 = test::load_seed_case("atv_case1_coplanar.json");
   const auto lb1 = lower_bound(c1.b);
   EXPECT_NEAR(lb1.delta_a_mps, 101.698, 1e-9);

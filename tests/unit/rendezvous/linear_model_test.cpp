@@ -1,4 +1,4 @@
-// The linear model against the Clohessy–Wiltshire closed form and its own identities (DESIGN §10).
+// The linear model against the Clohessy–Wiltshire closed form and its own identities (docs/design.md §10).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,7 +89,7 @@ TEST(rendezvous_LinearModel, FreeDriftMovesAnImpulseResponseAlongItsOwnArc) {
 }
 
 TEST(rendezvous_LinearModel, J2TheoryKappaMatchesTheApsidalRate) {
-  // DESIGN §10: ≈ 6.6–6.8e-4 for the ISS orbits of the seed; zero at the critical inclination.
+  // docs/design.md §10: ≈ 6.6–6.8e-4 for the ISS orbits of the seed; zero at the critical inclination.
   const double k350 = kappa_j2_theory(orbit_from_altitude(350e3, 51.6 * M_PI / 180.0));
   const double k460 = kappa_j2_theory(orbit_from_altitude(460e3, 51.6 * M_PI / 180.0));
   EXPECT_GT(k350, 6.7e-4);

@@ -72,7 +72,7 @@ TEST_P(SeedOptimum, CappedAtTheSplitsLargestBurnNeverAboveTheSplit) {
 INSTANTIATE_TEST_SUITE_P(rendezvous_AtvCases, SeedOptimum, ::testing::ValuesIn(test::seed_case_files()));
 
 // Case 2 (κ fitted): the 4-impulse "optimum" of Table 3 (204.30 m/s) is not optimal; the linear optimum is at
-// the e-vector bound ½ |(B₁ + 2B₃, B₂)| = 197.3 m/s (DESIGN §10). On the 1° grid a tangential burn can turn the
+// the e-vector bound ½ |(B₁ + 2B₃, B₂)| = 197.3 m/s (docs/design.md §10). On the 1° grid a tangential burn can turn the
 // e-vector within ½° of any direction, which costs at most 1/cos ½° − 1 = 3.8e-5 more (7.5e-3 m/s), and the
 // pricing stops within 1e-5 F (optimum.hpp, 2e-3 m/s): 0.01 m/s above the bound covers both.
 TEST(rendezvous_Optimum, Case2ReachesTheLinearOptimum) {

@@ -1,5 +1,5 @@
 // The seed's reference strategies (Tables 1, 3, 5) against their deviation vectors, with the typo corrections
-// of DESIGN §10, for the three choices of κ (issue 4 item 5).
+// of docs/design.md §10, for the three choices of κ (issue 4 item 5).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The actuator simulator's core (DESIGN §3, §9): tracking with PWM thrusters, safe hold on command loss,
+// The actuator simulator's core (docs/design.md §3, §9): tracking with PWM thrusters, safe hold on command loss,
 // command validation.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The dynamics are templates on the scalar so the OPM/TCOPM collocation can take exact derivatives with
-// Eigen's AutoDiffScalar (DESIGN §8): check that they instantiate and agree with central differences.
+// Eigen's AutoDiffScalar (docs/design.md §8): check that they instantiate and agree with central differences.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

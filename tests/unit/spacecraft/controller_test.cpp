@@ -1,4 +1,4 @@
-// The attitude controller (DESIGN §9): gains from the inertia, sign, convergence from a 5° error.
+// The attitude controller (docs/design.md §9): gains from the inertia, sign, convergence from a 5° error.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Environment torques against closed forms (DESIGN §5).
+// Environment torques against closed forms (docs/design.md §5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +43,7 @@ TEST(EnvironmentTorque, AtmosphereFollowsTheExponentialLaw) {
   EXPECT_DOUBLE_EQ(atmosphere_density_kg_per_m3(aero.rho0_altitude_m, aero), aero.rho0_kg_per_m3);
   const double h = aero.rho0_altitude_m + aero.scale_height_m;
   EXPECT_NEAR(atmosphere_density_kg_per_m3(h, aero), aero.rho0_kg_per_m3 / std::exp(1.0), 1e-12 * aero.rho0_kg_per_m3);
-  // DESIGN §5: ρ(415 km) ≈ 2.9e-12 kg/m³ with the default ρ0, h0, H.
+  // docs/design.md §5: ρ(415 km) ≈ 2.9e-12 kg/m³ with the default ρ0, h0, H.
   EXPECT_NEAR(atmosphere_density_kg_per_m3(415.0e3, aero), 2.88e-12, 0.02e-12);
 }
 
@@ -64,7 +64,7 @@ TEST(EnvironmentTorque, GravityGradientVanishesWithPrincipalAxesAlongNadir) {
   // R_B_L = P maps the LVLH (= principal frame) components to body components.
   const Quat q_B_I = Quat(P) * g.q_L_I;
   EXPECT_LT(gravity_gradient_torque_B<double>(J, mu, to_wxyz(q_B_I), g.orbit.r_I).norm(), 1e-9);
-  // ... while LVLH itself is not an equilibrium for the ISS (DESIGN §5: roll dominates).
+  // ... while LVLH itself is not an equilibrium for the ISS (docs/design.md §5: roll dominates).
   EXPECT_GT(gravity_gradient_torque_B<double>(J, mu, to_wxyz(g.q_L_I), g.orbit.r_I).norm(), 1.0);
 }
 

@@ -1,4 +1,4 @@
-// Rigid-body dynamics and the RK4 integrator against invariants and closed forms (DESIGN §14).
+// Rigid-body dynamics and the RK4 integrator against invariants and closed forms (docs/design.md §14).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// PWM thruster couples (DESIGN §5, §9): on-times, minimum on-time, propellant from on-times.
+// PWM thruster couples (docs/design.md §5, §9): on-times, minimum on-time, propellant from on-times.
 #include <gtest/gtest.h>
 
 #include "spacecraft/thrusters.hpp"
@@ -49,7 +49,7 @@ TEST(ThrusterPwm, PulsesShorterThanTheMinimumOnTimeAreDropped) {
 
 TEST(ThrusterPwm, PropellantOfAConstantCommandEqualsTheClosedForm) {
   // N cycles of a constant command above the minimum pulse: each couple fires t_on = |τ|/τ_max · T per cycle,
-  // so Δm = N Σ F t_on / (Isp g0) — which is also the DESIGN §5 law ṁ = Σ |τ_i| / (L_i Isp g0) over N T.
+  // so Δm = N Σ F t_on / (Isp g0) — which is also the docs/design.md §5 law ṁ = Σ |τ_i| / (L_i Isp g0) over N T.
   const SpacecraftModel model = test::iss_model();
   const Vec3 tau_max = model.max_torque_nm();
   const Vec3 tau_cmd(200.0, -2500.0, 1700.0);

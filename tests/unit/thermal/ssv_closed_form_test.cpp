@@ -1,4 +1,4 @@
-// SSV metrics against closed forms on generated trajectories (DESIGN §6 sanity facts).
+// SSV metrics against closed forms on generated trajectories (docs/design.md §6 sanity facts).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -47,7 +47,7 @@ TEST(SsvClosedForm, LvlhHoldSunRateIsNCosBeta) {
       EXPECT_NEAR(thermal::sun_rate_deg_per_min(samples[k], samples[k + 1]), chord_rate, 1e-9 * expected);
     for (const auto& w : thermal::forward_average_windows(samples)) EXPECT_NEAR(w.avg_rate_deg_per_min, chord_rate, 1e-9 * expected);
   }
-  // 3.87 deg/min at β = 0 for a 93-min orbit (DESIGN §6 item 5).
+  // 3.87 deg/min at β = 0 for a 93-min orbit (docs/design.md §6 item 5).
   EXPECT_NEAR(n_deg_per_min(), 3.876, 0.002);
   // With J2 nodal drift the LVLH frame also turns at Ω̇ (~1e-3 of n): the rate moves by less than 0.5 %.
   const auto drifting = hold_samples(0.0, 90.0, 5.0, true);

@@ -1,4 +1,4 @@
-// Monte Carlo dispersion sampler (DESIGN §12 `montecarlo`): bounds, physical (positive definite) inertia,
+// Monte Carlo dispersion sampler (docs/design.md §12 `montecarlo`): bounds, physical (positive definite) inertia,
 // coverage of the ranges, reproducibility from (seed, run index), and the statistics helper.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// OPM (DESIGN §8) on the default model: +XVV → −XVV in 93 min from orbit noon at β = 0.
+// OPM (docs/design.md §8) on the default model: +XVV → −XVV in 93 min from orbit noon at β = 0.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -80,7 +80,7 @@ TEST(Opm, YawFlipConvergesBeatsEigenaxisAndFliesClosedLoop) {
 
 // Re-integrated open loop by an independent RK4 over the transcription's controls, the plan ends within 0.5° of
 // −XVV and the envelope holds along the path. The open-loop motion is unstable (errors e-fold in ~10 min,
-// DESIGN §8), ~e⁹ over 93 min, and the L1 optimum's controls switch abruptly (bang–off–bang), where a
+// docs/design.md §8), ~e⁹ over 93 min, and the L1 optimum's controls switch abruptly (bang–off–bang), where a
 // quadratic control interpolant is only O(h) accurate. Measured end misses: 8.3° / 4.9° / 1.0° / 0.10° at
 // 93 / 186 / 372 / 744 segments; this check therefore uses 744 (the default mesh is what flies closed loop).
 TEST(Opm, OpenLoopReintegrationMeetsTheFinalAttitudeAndTheEnvelope) {

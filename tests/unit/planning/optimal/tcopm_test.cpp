@@ -1,4 +1,4 @@
-// TCOPM (DESIGN §8): the documented case where every OPM optimum fails the SSV rate test and the TCOPM passes.
+// TCOPM (docs/design.md §8): the documented case where every OPM optimum fails the SSV rate test and the TCOPM passes.
 //
 // +XVV → −XVV, 93 min, β = −75° (|β| > β* = 69.9°: the whole orbit is sunlit, so no eclipse can hide a slow sun;
 // in LVLH hold the sun moves at only n cos β ≈ 1.0 deg/min), starting 25 min after orbit noon. The OPM's two
@@ -54,7 +54,7 @@ TEST(Tcopm, EveryOpmOptimumFailsTheRateTestWhereTheTcopmPassesWithEveryWindowMet
   for (const optimal::SunlitWindow& w : windows)
     EXPECT_GE(plan.sun_integral_rad(w.t_end_s) - plan.sun_integral_rad(w.t_start_s), threshold - 1e-6) << w.t_start_s;
 
-  // ...and the SSV rate test (sample-to-sample angles, DESIGN §6) passes on the planned path and on the path the
+  // ...and the SSV rate test (sample-to-sample angles, docs/design.md §6) passes on the planned path and on the path the
   // actuator simulator actually flies.
   const thermal::SsvReport planned = optimal::ssv_of(plan.sample(1.0), th);
   EXPECT_FALSE(planned.rate_ssv) << planned.min_forward_avg_rate_deg_per_min.value_or(-1);

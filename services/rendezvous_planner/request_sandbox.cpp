@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,7 +23,10 @@ namespace {
 // The child: limits, compute, answer, _exit (no destructor or atexit handler of the parent's state may run).
 [[noreturn]] void child_main(int out_fd, const gnc::RendezvousRequest& request,
                              const std::function<gnc::RendezvousStrategy(const gnc::RendezvousRequest&)>& plan,
-                             const SandboxLimits& limits) {
+                             const SandboxLimits& limits, pid_t parent) {
+  // A planner killed with -9 must not leave its computation running until the CPU cap.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(5);  // the parent died before the line above took effect
   const auto cpu = static_cast<rlim_t>(std::ceil(limits.cpu_s));
   rlimit cpu_limit{cpu, cpu + 1};  // SIGXCPU at the soft limit, SIGKILL one second later
   setrlimit(RLIMIT_CPU, &cpu_limit);
@@ -64,6 +68,7 @@ SandboxResult run_sandboxed(const gnc::RendezvousRequest& request,
     result.reason = std::string("cannot create a pipe: ") + std::strerror(errno);
     return result;
   }
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
@@ -73,7 +78,7 @@ SandboxResult run_sandboxed(const gnc::RendezvousRequest& request,
   }
   if (pid == 0) {
     close(fds[0]);
-    child_main(fds[1], request, plan, limits);
+    child_main(fds[1], request, plan, limits, parent);
   }
   close(fds[1]);
   // A backstop in wall time for a child that cannot even use its CPU (it should never be needed).

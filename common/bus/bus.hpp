@@ -24,6 +24,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastrtps/types/TypesBase.h>
 
 #include "bus/peer_authentication.hpp"
@@ -138,6 +140,13 @@ class Writer : private fdds::DataWriterListener {
     if (manual_by_topic_) writer_->assert_liveliness();
   }
   int matched() const { return matched_.load(); }
+  // The participants (by GUID prefix) of the readers matched now: with PeerAuthentication::name_of, who they are.
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> matched_reader_participants() const {
+    std::lock_guard lock(matched_readers_mutex_);
+    std::set<eprosima::fastrtps::rtps::GuidPrefix_t> out;
+    for (const auto& guid : matched_readers_) out.insert(guid.guidPrefix);
+    return out;
+  }
   // Waits until at least `count` readers matched (discovery is not instant: docs/design.md §15).
   bool wait_for_readers(int count, std::chrono::milliseconds timeout) const {
     const auto until = std::chrono::steady_clock::now() + timeout;
@@ -161,6 +170,10 @@ class Writer : private fdds::DataWriterListener {
  private:
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override {
     matched_.store(info.current_count);
+    const auto reader = eprosima::fastrtps::rtps::iHandle2GUID(info.last_subscription_handle);
+    std::lock_guard lock(matched_readers_mutex_);
+    if (info.current_count_change > 0) matched_readers_.insert(reader);
+    if (info.current_count_change < 0) matched_readers_.erase(reader);
   }
   eprosima::fastrtps::rtps::InstanceHandle_t key_of(T& sample) {
     eprosima::fastrtps::rtps::InstanceHandle_t handle;
@@ -175,6 +188,8 @@ class Writer : private fdds::DataWriterListener {
   std::set<eprosima::fastrtps::rtps::InstanceHandle_t> registered_;
   bool manual_by_topic_ = false;
   std::atomic<int> matched_{0};
+  mutable std::mutex matched_readers_mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> matched_readers_;
   std::uint64_t written_ = 0, failed_ = 0;
 };
 

@@ -54,6 +54,12 @@ std::size_t PeerAuthentication::authenticated() const {
   return n;
 }
 
+std::string PeerAuthentication::name_of(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const {
+  std::lock_guard lock(mutex_);
+  const auto it = peers_.find(prefix);
+  return it == peers_.end() ? std::string() : it->second.name;
+}
+
 std::size_t PeerAuthentication::refused() const {
   std::lock_guard lock(mutex_);
   return refused_;

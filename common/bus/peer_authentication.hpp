@@ -25,6 +25,8 @@ class PeerAuthentication : public eprosima::fastdds::dds::DomainParticipantListe
   // Peers discovered at least `older_than_s` ago whose authentication has neither succeeded nor failed.
   std::vector<Pending> pending(double older_than_s) const;
   std::size_t authenticated() const;
+  // The name a discovered peer announced ("" if unknown): who is behind a matched endpoint's GUID prefix.
+  std::string name_of(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
   std::size_t refused() const;  // peers whose authentication failed (no or foreign credentials)
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,

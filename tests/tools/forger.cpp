@@ -1,8 +1,9 @@
 // gnc-test-forger: a buggy or hostile peer that holds a credential (a test-only identity permitted to write the
 // services' input topics, tests/tools/forger_identity.json). Two modes, each printing one JSON summary line:
 //   samples   N forged samples per flight topic (ephemeris/state, attitude/command, attitude/state,
-//             thermal/status, plan/maneuver), cycling through the corruptions below; paced by acknowledgments so
-//             every sample reaches every matched reader (none overwritten in the KEEP_LAST history)
+//             thermal/status, plan/maneuver), cycling through the corruptions below; each topic starts once every
+//             service the topology says reads it has matched, and is paced by acknowledgments, so every sample
+//             reaches every reading service (none overwritten in the KEEP_LAST history)
 //   commands  N malformed ground/command samples through the wire type (ids unique where an id is sent at all),
 //             then waits for ground/ack: per command, the wall time to its first terminal ack
 // Built for the tests only; never installed.
@@ -11,7 +12,9 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -29,6 +32,7 @@
 #include "gnc_planPubSubTypes.h"
 #include "gnc_thermalPubSubTypes.h"
 #include "runtime/service_options.hpp"
+#include "runtime/topology.hpp"
 
 namespace {
 
@@ -170,7 +174,38 @@ struct Options {
   double rate_hz = 2000.0;  // samples per second per topic (at most)
   double ack_wait_s = 2.0;
   double match_timeout_s = 20.0;  // how long to wait for the readers (and, commands, the ack writers) to match
+  std::string topology_path;      // who reads what: every reading service must match before anything is forged
 };
+
+// The services (not the ground tool, which a test may or may not run) that the topology says read `topic`.
+std::set<std::string> victims_of(const Options& o, std::string_view topic) {
+  const auto topology = runtime::load_topology(o.topology_path.empty() ? runtime::default_topology_path() : o.topology_path);
+  std::set<std::string> out;
+  for (const auto& [name, p] : topology.participants)
+    if (name != "gnc-ground" && p.reads.contains(std::string(topic))) out.insert(name);
+  return out;
+}
+
+// Waits until every victim has a reader matched to `writer`: a writer starts forging only when all of them match,
+// else a late matcher (the secure handshake of a new endpoint is not instant on a loaded machine) receives only the
+// last history depth of what was forged before it matched. Secured, the matched readers are named by the peers'
+// announced participant names; insecure, nobody is authenticated and at least `min_readers` must match.
+template <typename W>
+bool wait_for_victims(const bus::Bus& bus, const W& writer, const std::set<std::string>& victims, int min_readers,
+                      double timeout_s) {
+  const auto until = Clock::now() + std::chrono::milliseconds(long(timeout_s * 1000));
+  const auto* peers = bus.peer_authentication();
+  while (Clock::now() < until) {
+    std::set<std::string> matched;
+    if (peers)
+      for (const auto& prefix : writer.matched_reader_participants()) matched.insert(peers->name_of(prefix));
+    const bool all = peers ? std::includes(matched.begin(), matched.end(), victims.begin(), victims.end())
+                           : writer.matched() >= min_readers;
+    if (all) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
 
 template <typename T, typename PubSub, typename Make>
 nlohmann::json forge_topic(bus::Bus& bus, const bus::TopicSpec& spec, const Options& o, Clock0& clock, Make make) {
@@ -178,7 +213,7 @@ nlohmann::json forge_topic(bus::Bus& bus, const bus::TopicSpec& spec, const Opti
   const long batch = std::string(spec.name) == bus::kPlanManeuver.name ? 1 : 20;
   // The forger's own clock reader matches its ephemeris/state writer: not a victim.
   const int own = std::string(spec.name) == bus::kEphemerisState.name ? 1 : 0;
-  const bool matched = writer.wait_for_readers(1 + own, std::chrono::milliseconds(long(o.match_timeout_s * 1000)));
+  const bool matched = wait_for_victims(bus, writer, victims_of(o, spec.name), 1 + own, o.match_timeout_s);
   std::map<std::string, long> by_kind;
   long written = 0, unacknowledged_batches = 0;
   const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
@@ -295,7 +330,7 @@ int forge_commands(const Options& o) {
   });
   bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType> writer(bus, bus::kGroundCommand);
   const auto match_timeout = std::chrono::milliseconds(long(o.match_timeout_s * 1000));
-  const bool matched = writer.wait_for_readers(3, match_timeout);
+  const bool matched = wait_for_victims(bus, writer, victims_of(o, bus::kGroundCommand.name), 3, o.match_timeout_s);
   acks.wait_for_writers(3, match_timeout);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::map<std::string, long> by_kind;
@@ -353,6 +388,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", o.rate_hz, "At most this many samples per second")->check(CLI::Range(1.0, 1e6));
   app.add_option("--match-timeout-s", o.match_timeout_s, "Wall seconds to wait for the services to match")
       ->check(CLI::Range(0.0, 120.0));
+  app.add_option("--topology", o.topology_path, "Topology file (default: $GNC_TOPOLOGY or deploy/graph/topology.json)");
   app.add_option("--ack-wait-s", o.ack_wait_s, "commands: wall seconds to wait for acks after the last one")->check(CLI::Range(0.0, 60.0));
   gnc::runtime::add_security_options(app, o.security);
   CLI11_PARSE(app, argc, argv);

@@ -8,7 +8,9 @@ The planner runs with --max-request-cpu-s 3 --max-queued-requests 2 on a private
    CPU-time cap in the reason, within a few seconds;
 3. three heavy requests at once: the third finds one computing and one queued and is REJECTED "busy";
 4. SIGTERM while a heavy request computes: the planner exits 0 within 5 s and leaves no computation behind;
-   a request sent after the busy/failed ones (case 2 as given) is still answered OK before that.
+   a request sent after the busy/failed ones (case 2 as given) is still answered OK before that;
+5. kill -9 of a planner while a heavy request computes: the computation dies with it (within 2 s) instead of
+   running on to its CPU-time cap as an orphan.
 Usage: test_rendezvous_budgets.py --planner EXE --ground EXE --data DIR --domain N
 """
 import argparse
@@ -46,6 +48,32 @@ def children_of(pid):
     return out
 
 
+def running(pids):
+    """The pids still running (a zombie waiting for its reaper has stopped computing)."""
+    out = []
+    for k in pids:
+        try:
+            with open(f"/proc/{k}/stat") as f:
+                if f.read().rsplit(")", 1)[1].split()[0] != "Z":
+                    out.append(k)
+        except OSError:
+            pass
+    return out
+
+
+def wait_computing(planner, timeout_s=20):
+    deadline = time.monotonic() + timeout_s
+    while not children_of(planner.pid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return children_of(planner.pid)
+
+
+def start_planner(a):
+    return subprocess.Popen([a.planner, "--domain", str(a.domain), "--max-request-cpu-s", "3",
+                             "--max-queued-requests", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, start_new_session=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--planner", required=True)
@@ -67,9 +95,7 @@ def main():
     ok_path = os.path.join(a.data, "atv_case2_coplanar.json")
     ground = [a.ground, "rendezvous", "--domain", str(a.domain), "--timeout-s", "60", "--json"]
 
-    planner = subprocess.Popen([a.planner, "--domain", str(a.domain), "--max-request-cpu-s", "3",
-                                "--max-queued-requests", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                               text=True, start_new_session=True)
+    planner = start_planner(a)
     try:
         # 1. the point budget
         t0 = time.monotonic()
@@ -103,10 +129,7 @@ def main():
         # 4. cancel on shutdown
         q = subprocess.Popen(ground + ["--case", heavy_path, "--id", "cancelled"], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
-        deadline = time.monotonic() + 20
-        while not children_of(planner.pid) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        kids = children_of(planner.pid)
+        kids = wait_computing(planner)
         if not kids:
             failures.append("the heavy request never started computing")
         planner.send_signal(signal.SIGTERM)
@@ -118,15 +141,36 @@ def main():
                 failures.append(f"the planner exited {rc} on SIGTERM")
         except subprocess.TimeoutExpired:
             failures.append("the planner did not stop within 5 s of SIGTERM while computing")
-        left = [k for k in kids if os.path.exists(f"/proc/{k}") and "Z" not in open(f"/proc/{k}/stat").read().split()[2]]
-        if left:
-            failures.append(f"computations left running after shutdown: {left}")
+        if running(kids):
+            failures.append(f"computations left running after shutdown: {running(kids)}")
+        q.kill()
+        q.wait()
+        # 5. kill -9: the computation must not outlive its planner (it would hold a core until its CPU cap)
+        print("first planner log (tail):\n" + "\n".join(planner.stdout.read().splitlines()[-15:]))
+        planner.stdout.close()
+        planner = start_planner(a)
+        q = subprocess.Popen(ground + ["--case", heavy_path, "--id", "orphaned"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        kids = wait_computing(planner)
+        if not kids:
+            failures.append("the heavy request to the second planner never started computing")
+        os.kill(planner.pid, signal.SIGKILL)   # the planner alone, not its process group
+        planner.wait()
+        t0 = time.monotonic()
+        while running(kids) and time.monotonic() - t0 < 2.0:
+            time.sleep(0.02)
+        print(f"kill -9 while computing: computation pid(s) {kids} still running after "
+              f"{time.monotonic() - t0:.2f} s: {running(kids)}")
+        if running(kids):
+            failures.append(f"computations outlived their kill -9'd planner: {running(kids)}")
         q.kill()
         q.wait()
     finally:
-        if planner.poll() is None:
-            os.killpg(planner.pid, signal.SIGKILL)
-            planner.wait()
+        try:
+            os.killpg(planner.pid, signal.SIGKILL)   # the planner and anything it left in its group
+        except ProcessLookupError:
+            pass
+        planner.wait()
         log = planner.stdout.read() if planner.stdout else ""
         print("planner log (tail):\n" + "\n".join(log.splitlines()[-15:]))
     for f in failures:

@@ -27,8 +27,9 @@ own, permitted to write the services' input topics) sends --count forged samples
 ephemeris/state, attitude/command, attitude/state, thermal/status and plan/maneuver (NaN and infinite fields, tick
 2^63, ticks going backwards or jumping ahead, non-unit and NaN quaternions, non-UTF-8 strings, time off its tick by
 1e6 s, negative time), then 2000 malformed ground commands through the wire type. Every forged sample is counted
-on the health of every service that reads its topic (at least 90 %: a saturated KEEP_LAST reader may overwrite a
-few before taking them; never more: that would be a real sample refused), no
+on the health of every service that reads its topic, exactly (the forger starts a topic only once every reading
+service has matched, and paces itself by acknowledgments: none is overwritten before it is taken; one more would
+be a real sample refused), no
 service exits or restarts, the lockstep clock times out on at most one tick, the vehicle holds within 0.5 deg;
 every ground command with an id is answered by a terminal ack within 2 s wall (REJECTED with a reason, none
 ACCEPTED), every empty-id command is answered REJECTED, and `watch --json` survives the non-UTF-8 ids and shows them
@@ -247,9 +248,9 @@ def case_fuzz(c):
         g.check(t["matched"] and t["unacknowledged_batches"] == 0 and t["written"] == count,
                 f"forged {t['topic']} not all delivered: {t}")
 
-    # Every forged sample a reader takes is refused and counted. A KEEP_LAST reader history can still overwrite a
-    # few before the listener takes them when both cores are saturated (they never reach a model either): at least
-    # 90 % must be counted, and never more than were forged -- one more would be a real sample refused.
+    # Every forged sample is refused and counted by every service that reads its topic: the forger waited for all
+    # of them to match (a late matcher would get only the writer's last 50), so one fewer is a sample lost
+    # uncounted and one more is a real sample refused.
     def counted():
         now = refusals_by_topic(c.health_samples())
         return now if all(now.get(svc, {}).get(topic, 0) >= n for topic, n in written.items()
@@ -262,7 +263,7 @@ def case_fuzz(c):
         for svc in readers_of(c.repo, topic):
             got = now.get(svc, {}).get(topic, 0)
             g.log(f"{svc}: {got} of {n} forged {topic} samples refused")
-            g.check(0.9 * n <= got <= n, f"{svc} counted {got} refusals of {topic}, {n} forged samples were sent")
+            g.check(got == n, f"{svc} counted {got} refusals of {topic}, {n} forged samples were sent")
     gaps = sum("unanswered" in l for l in c.service_log("ephemeris").splitlines()) - gaps0
     g.check(gaps <= 1, f"the lockstep clock timed out on {gaps} ticks during the fuzz (at most one allowed)")
 

@@ -113,26 +113,36 @@
     <data_writer profile_name="w.thermal_alarm">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>512</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.thermal_alarm">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
-    <!-- ground/command: on demand, reliable, volatile (a command is not replayed to a restarted service) -->
+    <!-- ground/command: on demand, reliable, volatile (a command is not replayed to a restarted service).
+         KEEP_ALL on both sides: a KEEP_LAST writer overwrites samples not yet acknowledged, so a reader that
+         missed one (a datagram lost on a loaded machine) would never receive it: a command lost in silence. With
+         KEEP_ALL a full history makes write() block (then fail, counted and reported), never drop. Lost samples
+         are repaired at the next heartbeat: 100 ms, not the 3-s default (acks are due within 2 s). Seen in the
+         ground fuzz on a loaded machine with the defaults: the planner received the commands in bursts ~30
+         simulated s apart and answered 255 of 2000 while the other services answered all. -->
     <data_writer profile_name="w.ground_command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance></resourceLimitsQos></topic>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.ground_command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
-    <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states -->
+    <!-- ground/ack: keyed by command id, transient-local: a late ground sees every command's recent states.
+         thermal/alarm, ground/ack, plan/maneuver: lost samples repaired at a 100-ms heartbeat, as for commands -->
     <data_writer profile_name="w.ground_ack">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>2048</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.ground_ack">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
@@ -143,6 +153,7 @@
     <data_writer profile_name="w.plan_maneuver">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.plan_maneuver">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
@@ -168,6 +179,7 @@
     <data_writer profile_name="w.rendezvous_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.rendezvous_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
@@ -178,6 +190,7 @@
     <data_writer profile_name="w.rendezvous_strategy">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>128</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="r.rendezvous_strategy">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>

@@ -334,7 +334,7 @@ int forge_commands(const Options& o) {
   acks.wait_for_writers(3, match_timeout);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::map<std::string, long> by_kind;
-  long empty_sent = 0, unacknowledged_batches = 0;
+  long empty_sent = 0, unacknowledged_batches = 0, write_failures = 0;
   const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
   auto next = Clock::now();
   for (long i = 0; i < o.count; ++i) {
@@ -345,7 +345,7 @@ int forge_commands(const Options& o) {
       if (id.empty()) ++empty_sent;
       else sent_at[id] = Clock::now();
     }
-    writer.write(f.command);
+    if (!writer.write(f.command)) ++write_failures;
     ++by_kind[f.what];
     if (i % 16 == 15 && !writer.wait_for_acknowledgments(std::chrono::milliseconds(500))) ++unacknowledged_batches;
     next += std::chrono::duration_cast<Clock::duration>(period);
@@ -369,7 +369,7 @@ int forge_commands(const Options& o) {
   }
   std::cout << nlohmann::json{{"mode", "commands"}, {"matched", matched}, {"readers", writer.matched()}, {"sent", o.count}, {"tracked", sent_at.size()},
                               {"terminal", terminal_after_s.size()}, {"terminal_within_2s", within}, {"worst_s", worst},
-                              {"empty_id_sent", empty_sent}, {"unacknowledged_batches", unacknowledged_batches}, {"empty_id_rejections", empty_id_rejections},
+                              {"empty_id_sent", empty_sent}, {"unacknowledged_batches", unacknowledged_batches}, {"write_failures", write_failures}, {"empty_id_rejections", empty_id_rejections},
                               {"missing", missing}, {"by_kind", by_kind}, {"reasons", reasons}}
                    .dump()
             << std::endl;

@@ -273,6 +273,7 @@ def case_fuzz(c):
                        capture_output=True, text=True, env=c.env, timeout=WATCHDOG_S)
     g.check(p.returncode == 0, f"the command forger failed: {p.stderr[-500:]}")
     cmds = json.loads(p.stdout.strip().splitlines()[-1])
+    g.check(cmds["matched"] and cmds["write_failures"] == 0, f"the forged commands were not all written: {cmds}")
     g.log(f"ground fuzz in {time.monotonic() - t0:.0f} s: {cmds['tracked']} tracked, {cmds['terminal']} terminal, "
           f"{cmds['terminal_within_2s']} within 2 s (worst {cmds['worst_s']:.3f} s), empty ids {cmds['empty_id_sent']} "
           f"sent / {cmds['empty_id_rejections']} rejected; reasons: {list(cmds['reasons'])[:12]}")

@@ -107,6 +107,13 @@ struct WatchOptions {
   double every_s = 60.0;  // sim seconds between status/attitude lines
 };
 
+// The first 'every' mark of sim time after t: lines fall on the grid of marks (0, every, 2 every, ...), so a sample
+// the watch missed moves one line, not every line after it. every <= 0 prints every sample.
+double next_mark(double t_s, double every_s) {
+  if (!(every_s > 0.0)) return t_s;
+  return (std::floor(t_s / every_s + 1e-9) + 1.0) * every_s;
+}
+
 int run_watch(const Common& c, const WatchOptions& w) {
   bus::Bus bus({c.domain, c.profiles, "gnc-ground-watch", security_as(c, "viewer")});
   const bool all = !w.alarms && !w.status && !w.attitude && !w.health && !w.liveliness;
@@ -139,14 +146,14 @@ int run_watch(const Common& c, const WatchOptions& w) {
     last_status_wall = clock_type::now();
     last_status_t = t;
     if ((all || w.status) && t >= next_status_t) {
-      next_status_t = t + w.every_s;
+      next_status_t = next_mark(t, w.every_s);
       print(c, ground::to_json(s), ground::line(s));
     }
   };
   h.attitude = [&](const gnc::AttitudeState& s) {
       last_attitude_wall = clock_type::now();
       if (!(all || w.attitude) || s.header().stamp().t_s() < next_att_t) return;
-      next_att_t = s.header().stamp().t_s() + w.every_s;
+      next_att_t = next_mark(s.header().stamp().t_s(), w.every_s);
       print(c, ground::to_json(s), ground::line(s));
     };
   h.plan = [&](const gnc::ManeuverPlan& p) { if (all) print(c, ground::to_json(p, false), ground::line(p)); };
@@ -272,7 +279,7 @@ int main(int argc, char** argv) {
   watch->add_flag("--liveliness", w.liveliness, "Only service liveliness (system/health alone: light enough for a supervisor)");
   watch->add_flag("--status", w.status, "Thermal status lines (every --every-s of sim time)");
   watch->add_flag("--attitude", w.attitude, "Attitude lines (every --every-s of sim time)");
-  watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines")->check(CLI::Range(0.0, 1e6))->capture_default_str();
+  watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines (each the first sample at or after a multiple of it)")->check(CLI::Range(0.0, 1e6))->capture_default_str();
   watch->add_option("--duration-s", w.duration_s, "Stop after this many wall seconds (0: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
 
   double listen_s = 2.0;

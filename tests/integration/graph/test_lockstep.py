@@ -9,8 +9,13 @@ time, so that the ground command's wall-clock arrival does not matter) must prod
 
 pipeline_same_run: the graph twice, strict lockstep then --pipeline-ticks 8, each flying the eigenaxis +XVV ->
 ypr(90,0,0) in 10 min from t = 3000 s; every attitude line both watches printed (every 10 s of sim time: q as yaw,
-pitch, roll, the body rate, the propellant used, each a full-precision double) must be equal, and the maneuver
-COMPLETED in both.
+pitch, roll, the body rate, the propellant used, each a full-precision double) at the same sim time must be equal,
+and the maneuver COMPLETED in both. The watch is not part of the lockstep: on a loaded machine it falls more than the
+writers' 50-sample history behind and misses samples; a line then falls on the first sample after its 10-s mark, not
+on the mark (with a build running beside the test, 196 of 363 lines were at the same sim times in both runs -- and
+18 before the watch put its lines on the grid of marks: one late line used to shift every line after it). A difference
+anywhere persists to the end (the vehicle state never re-converges to the bit), so the lines compared are enough
+when some fall inside the maneuver and one after it.
 
 Usage: test_lockstep.py CASE --bin-dir DIR --repo DIR
 """
@@ -49,9 +54,10 @@ def case_pipeline_same_run(c):
     common = sorted(set(strict) & set(pipelined))
     g.log(f"{len(strict)} / {len(pipelined)} attitude lines, {len(common)} at the same sim times "
           f"(t {common[0] if common else '-'} .. {common[-1] if common else '-'} s)")
-    # The watch prints the first sample at or after each 10-s mark; a loaded watch may skip one, never shift one.
-    g.check(len(common) >= 0.9 * (START_T_S + 60 * DURATION_MIN) / 10.0, "too few attitude lines in common")
-    g.check(any(START_T_S + 60 * DURATION_MIN <= t for t in common), "no common attitude line after the maneuver")
+    end_s = START_T_S + 60 * DURATION_MIN
+    during = sum(START_T_S < t < end_s for t in common)
+    g.check(during >= 6, f"only {during} common attitude lines during the maneuver (6 needed to compare it)")
+    g.check(any(end_s <= t for t in common), "no common attitude line after the maneuver")
     differ = [(t, strict[t], pipelined[t]) for t in common if strict[t] != pipelined[t]]
     g.check(not differ, f"{len(differ)} attitude line(s) differ, first: {differ[:1]}")
     last = common[-1]

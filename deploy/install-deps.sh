@@ -18,6 +18,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the launcher, tests and docs generation
   python3 procps psmisc gnuplot-nox openssl
+  # a foreign DDS implementation for security.outsiders (Cyclone DDS's ddsperf, no credentials)
+  cyclonedds-tools
 )
 
 missing=()

@@ -32,6 +32,7 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.writer_instances(static_cast<std::uint32_t>(c.writer_instances));
   h.restored(c.restored);
   h.samples_refused(c.samples_refused);
+  h.peers_refused(c.peers_refused);
   std::vector<gnc::SampleRefusals> refusals;
   for (const auto& r : c.refusals) {
     if (refusals.size() == gnc::MAX_REFUSAL_KINDS) break;

@@ -25,6 +25,7 @@ struct HealthCounters {
   bool restored = false;                 // started from a checkpoint
   std::uint64_t writer_instances = 0;    // keyed instances registered on its writers (a gauge, not a count)
   std::uint64_t samples_refused = 0;     // input samples refused before a model saw them
+  std::uint64_t peers_refused = 0;       // participants whose DDS-Security authentication failed
   std::vector<RefusalCount> refusals;    // by topic and reason, most frequent first
 };
 

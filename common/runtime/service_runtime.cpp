@@ -210,6 +210,7 @@ int ServiceRuntime::run(const Loop& loop) {
     if (now - last_auth_check_ >= std::chrono::seconds(1)) {
       last_auth_check_ = now;
       authentication_note_ = authentication_note();
+      if (const auto* auth = bus_.peer_authentication()) counters_.peers_refused = auth->refused();
     }
     health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_,
                     authentication_note_ + (loop.detail ? loop.detail() : ""));

@@ -136,7 +136,7 @@ nlohmann::json to_json(const gnc::ServiceHealth& h) {
           {"ticks", h.ticks()}, {"commands_accepted", h.commands_accepted()}, {"commands_rejected", h.commands_rejected()},
           {"errors", h.errors()}, {"deadline_misses", h.deadline_misses()}, {"events_dropped", h.events_dropped()},
           {"duplicates_ignored", h.duplicates_ignored()}, {"restored", h.restored()}, {"writer_instances", h.writer_instances()}, {"pid", h.pid()}, {"detail", text(h.detail())},
-          {"samples_refused", h.samples_refused()}, {"refusals", refusals}};
+          {"samples_refused", h.samples_refused()}, {"refusals", refusals}, {"peers_refused", h.peers_refused()}};
 }
 
 nlohmann::json to_json(const gnc::AttitudeState& s) {
@@ -214,7 +214,8 @@ std::string line(const gnc::ServiceHealth& h) {
          std::to_string(h.commands_rejected()) + ", errors " + std::to_string(h.errors()) +
          (h.deadline_misses() ? ", deadline misses " + std::to_string(h.deadline_misses()) : "") +
          (h.events_dropped() ? ", dropped " + std::to_string(h.events_dropped()) : "") +
-         (h.samples_refused() ? ", refused " + std::to_string(h.samples_refused()) + refusal_summary(h) : "") + (h.restored() ? ", restored" : "") +
+         (h.samples_refused() ? ", refused " + std::to_string(h.samples_refused()) + refusal_summary(h) : "") +
+         (h.peers_refused() ? ", peers refused " + std::to_string(h.peers_refused()) : "") + (h.restored() ? ", restored" : "") +
          (text(h.detail()).empty() ? "" : "  " + text(h.detail()));
 }
 

@@ -7,7 +7,10 @@ The graph runs secured (the launcher's default) holding +XVV in lockstep. Then, 
   each of ephemeris/state, attitude/command, attitude/state, thermal/status, plan/maneuver and 1000 ground
   commands: no reader matches, no command is acked, no service refuses (i.e. sees) anything; a ground command gets no ack and
   gnc-ground finds no service listening; a reader of attitude/state receives nothing; writers of attitude/command
-  and attitude/state (bench_bus_latency as a rogue) match no reader;
+  and attitude/state (bench_bus_latency as a rogue) match no reader; every service counts the rogues it refused at
+  authentication (`peers_refused` on system/health);
+- a foreign DDS implementation without credentials (Cyclone DDS's ddsperf, three times): refused by every service,
+  and nothing fails when it leaves or at the graph's stop;
 - a participant whose identity and permissions come from another CA (a second PKI made by the same script, same
   subject names): the same -- authentication fails;
 - the `viewer` identity: may read (receives attitude/state) but its ground/command writer is refused by the access
@@ -119,6 +122,30 @@ def case_outsiders(c):
                 f"{svc} saw rogue samples: {before.get('refusals')} -> {h.get('refusals')}")
         g.check(h.get("commands_rejected", 0) == before.get("commands_rejected", 0),
                 f"{svc} rejected commands while only the rogue sent some")
+        # the two forger participants were seen and refused at authentication, and said so on health
+        g.check(h["peers_refused"] >= before["peers_refused"] + 2,
+                f"{svc} counted {h['peers_refused'] - before['peers_refused']} refused peers for the 2 rogue forgers")
+
+    # a foreign DDS implementation without credentials (Cyclone DDS's ddsperf) joins and leaves three times, reaching
+    # every participant id by unicast as the graph's own discovery does: refused by every service, none of which
+    # may later fail on its departure (Fast DDS once aborted at shutdown after a Cyclone participant had left)
+    peers = "".join(f'<Peer address="127.0.0.1:{7400 + 250 * c.domain + 10 + 2 * pid}"/>' for pid in range(120))
+    cyclone = dict(c.env, CYCLONEDDS_URI=(
+        '<CycloneDDS><Domain><General><Interfaces><NetworkInterface name="lo"/></Interfaces>'
+        '<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>'
+        f'<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers>{peers}</Peers></Discovery></Domain></CycloneDDS>'))
+    for _ in range(3):
+        p = subprocess.run(["ddsperf", "-D", "4", "-i", str(c.domain), "pub", "10Hz"], capture_output=True,
+                           text=True, env=cyclone, timeout=30)
+        g.check(p.returncode == 0, f"ddsperf failed (exit {p.returncode}): {p.stderr[-300:]}")
+    health2 = {h["service"]: h for h in c.health_samples()}
+    g.log("peers refused (rogue forgers, then Cyclone DDS): " + ", ".join(
+        f"{svc} {health0[svc]['peers_refused']} -> {health1[svc]['peers_refused']} -> {h['peers_refused']}"
+        for svc, h in sorted(health2.items()) if svc in health0 and svc in health1))
+    for svc, h in health2.items():
+        g.check(h["peers_refused"] >= health1[svc]["peers_refused"] + 3,
+                f"{svc} refused {h['peers_refused'] - health1[svc]['peers_refused']} of 3 Cyclone DDS participants")
+        g.check(h.get("samples_refused", 0) == health1[svc].get("samples_refused", 0), f"{svc} saw Cyclone samples")
 
     # an identity from another CA, with the very same subject names
     with tempfile.TemporaryDirectory(prefix="rogue-pki-") as rogue:

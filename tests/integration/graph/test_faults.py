@@ -99,10 +99,10 @@ def stop(name, service, how=signal.SIGSTOP):
         g.log(f"{service}: LOST reported by the launcher's monitor {t_lost:.2f} s after the fault; restarted as pid {new} "
               f"{t_restart:.2f} s after it ({cause}); the test's full watch {'saw' if watch_lost else 'has not seen'} the LOST")
         # The lease is 1 s (MANUAL_BY_TOPIC; with MANUAL_BY_PARTICIPANT, Fast DDS 2.9 let any live service renew it
-        # and a stopped service was LOST only at its 3-s participant lease). The restart adds the launcher's 2-s grace.
+        # and a stopped service was LOST only at its 3-s participant lease). The restart adds the launcher's 3-s grace.
         g.check(t_lost <= 2.0, f"LOST reported {t_lost:.2f} s after the fault (lease 1 s; limit 2 s)")
         g.check(cause.startswith("hung"), f"restart cause '{cause}', expected hung")
-        g.check(t_restart <= 5.0, f"restarted {t_restart:.2f} s after the stop (limit 5 s)")
+        g.check(t_restart <= 6.0, f"restarted {t_restart:.2f} s after the stop (limit 6 s)")
         g.check(g.proc_state(pid) in (None, "Z", "X"), "the stopped process is still there")
     return fault
 

@@ -772,7 +772,7 @@ def case_thermal_restart(c):
     check_lifecycle(w.acks(cmd), cmd)
     # Other services may be reported LOST for a moment right after the restart (measured: 0.1 s, the new
     # participant's discovery delays the liveliness assertions); each must be reported UP again at once and never
-    # restarted (the launcher's 2-s grace), which the pid check below proves.
+    # restarted (the launcher's 3-s grace), which the pid check below proves.
     ev = w.events("liveliness")
     for i, e in enumerate(ev):
         if not e["alive"] and e["service"] not in ("gnc-thermal-monitor", "unknown service"):

@@ -40,6 +40,13 @@ const ParticipantTopology& Topology::of(const std::string& participant) const {
   return it->second;
 }
 
+std::set<std::string> Topology::services_reading(const std::string& topic) const {
+  std::set<std::string> out;
+  for (const auto& [name, p] : participants)
+    if (name != "gnc-ground" && p.reads.contains(topic)) out.insert(name);
+  return out;
+}
+
 std::string default_topology_path() {
   if (const char* env = std::getenv("GNC_TOPOLOGY"); env && *env) return env;
   return GNC_DEFAULT_TOPOLOGY;

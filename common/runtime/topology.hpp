@@ -26,6 +26,8 @@ struct Topology {
   std::map<std::string, ParticipantTopology> participants;
   // Throws TopologyError when `participant` has no entry.
   const ParticipantTopology& of(const std::string& participant) const;
+  // The services that read `topic` (every participant but the ground tools' entry, which may or may not run).
+  std::set<std::string> services_reading(const std::string& topic) const;
 };
 
 std::string default_topology_path();  // $GNC_TOPOLOGY if set, else the repository's deploy/graph/topology.json

@@ -66,10 +66,8 @@ namespace {
 // stability rule below applies).
 int service_command_readers() {
   try {
-    int n = 0;
-    for (const auto& [name, p] : runtime::load_topology(runtime::default_topology_path()).participants)
-      if (name != "gnc-ground" && p.reads.count(std::string(bus::kGroundCommand.name))) ++n;
-    return n;
+    const auto topology = runtime::load_topology(runtime::default_topology_path());
+    return static_cast<int>(topology.services_reading(std::string(bus::kGroundCommand.name)).size());
   } catch (const std::exception&) {
     return 0;
   }

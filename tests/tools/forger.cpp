@@ -180,10 +180,7 @@ struct Options {
 // The services (not the ground tool, which a test may or may not run) that the topology says read `topic`.
 std::set<std::string> victims_of(const Options& o, std::string_view topic) {
   const auto topology = runtime::load_topology(o.topology_path.empty() ? runtime::default_topology_path() : o.topology_path);
-  std::set<std::string> out;
-  for (const auto& [name, p] : topology.participants)
-    if (name != "gnc-ground" && p.reads.contains(std::string(topic))) out.insert(name);
-  return out;
+  return topology.services_reading(std::string(topic));
 }
 
 // Waits until every victim has a reader matched to `writer`: a writer starts forging only when all of them match,

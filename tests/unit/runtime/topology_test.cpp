@@ -35,6 +35,16 @@ TEST(Topology, TheRepositoryFileNamesEveryServiceAndTheLockstepPeers) {
   EXPECT_THROW(t.of("gnc-intruder"), TopologyError);
 }
 
+TEST(Topology, ServicesReadingExcludeTheGroundTools) {
+  const auto path = write_file(R"({"topics": {"a/b": {}, "c/d": {}},
+    "participants": {"p": {"reads": ["a/b"]}, "q": {"reads": ["a/b", "c/d"]}, "gnc-ground": {"reads": ["a/b"]}}})");
+  const auto t = load_topology(path);
+  EXPECT_EQ(t.services_reading("a/b"), (std::set<std::string>{"p", "q"}));
+  EXPECT_EQ(t.services_reading("c/d"), std::set<std::string>{"q"});
+  EXPECT_TRUE(t.services_reading("e/f").empty());
+  std::filesystem::remove(path);
+}
+
 TEST(Topology, UnknownTopicIsAnErrorNamingTheKey) {
   const auto path = write_file(R"({"topics": {"a/b": {}}, "participants": {"p": {"reads": ["a/c"]}}})");
   try {

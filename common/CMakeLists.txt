@@ -2,6 +2,7 @@
 # persist/ holds the checkpoint files (file I/O, no DDS), bus/ the DDS layer, runtime/ the service runtime on it.
 add_subdirectory(math)
 add_subdirectory(snapshot)
+add_subdirectory(cli)
 add_subdirectory(frames)
 add_subdirectory(ephemeris)
 add_subdirectory(thermal)

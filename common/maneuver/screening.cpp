@@ -21,4 +21,21 @@ Screening screen(const trajectory::Trajectory& planned, double predicted_kg, dou
   return s;
 }
 
+std::optional<std::string> ssv_refusal(const Screening& s, bool accept_ssv, const thermal::SsvThresholds& th) {
+  if (accept_ssv || (!s.ssv.rate_ssv && !s.ssv.dwell_ssv)) return std::nullopt;
+  char buf[200];
+  std::string what;
+  if (s.ssv.rate_ssv) {
+    std::snprintf(buf, sizeof buf, "rate (sunlit 20-min average %.2f < %.2f deg/min)", s.ssv.min_forward_avg_rate_deg_per_min.value_or(0.0),
+                  th.min_avg_rate_deg_per_min);
+    what = buf;
+  }
+  if (s.ssv.dwell_ssv) {
+    std::snprintf(buf, sizeof buf, "dwell (%.1f min in one %.1f-deg cone >= %.1f min)", s.ssv.max_cone_dwell_min, th.cone_half_angle_deg,
+                  th.dwell_limit_min);
+    what += (what.empty() ? "" : " and ") + std::string(buf);
+  }
+  return "screening predicts an SSV: " + what + "; not flown (send it again with --accept-ssv to fly it knowingly)";
+}
+
 }  // namespace gnc::maneuver

@@ -1,5 +1,6 @@
 #include "thermal/alarm_tracker.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
@@ -7,24 +8,56 @@
 namespace gnc::thermal {
 namespace {
 
-std::string stamp_id(const char* kind, const std::string& maneuver_id, double t_s) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "-t%.0f", t_s);
-  return std::string(kind) + "-" + (maneuver_id.empty() ? std::string("idle") : maneuver_id.substr(0, 40)) + buf;
-}
-
-std::string text(const char* f, double a, double b) {
+std::string format(const char* f, double a, double b) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b);
   return buf;
 }
 
+// The worst moved into another reporting step: worth publishing again.
+bool crossed_step(double before, double after, double step) { return std::floor(before / step) != std::floor(after / step); }
+
 }  // namespace
 
-Alarm& AlarmTracker::raise(AlarmKind kind, bool predicted, const std::string& id, const std::string& maneuver_id, double t_s) {
+const char* severity_name(AlarmSeverity s) { return s == AlarmSeverity::kWarning ? "WARNING" : "CRITICAL"; }
+
+const char* clear_reason_name(ClearReason r) {
+  switch (r) {
+    case ClearReason::kNone: return "NONE";
+    case ClearReason::kEclipse: return "ECLIPSE";
+    case ClearReason::kRateRecovered: return "RATE_RECOVERED";
+    case ClearReason::kManeuverEnded: return "MANEUVER_ENDED";
+    case ClearReason::kEscalated: return "ESCALATED";
+  }
+  return "NONE";
+}
+
+std::string describe(const Alarm& a) {
+  const bool rate = a.kind == AlarmKind::kRate;
+  if (a.predicted)
+    return rate ? format("plan predicts a sunlit 20-min average of %.2f deg/min (< %.2f)", a.value, a.threshold)
+                : format("plan predicts %.1f min of sun in one body cone (limit %.1f)", a.value, a.threshold);
+  if (a.severity == AlarmSeverity::kWarning)
+    return rate ? format("20-min average projected at %.2f deg/min, below %.2f deg/min, within 10 min", a.value, a.threshold)
+                : format("sun within one body cone for %.1f min, 75 %% of the %.1f-min limit", a.value, a.threshold);
+  return rate ? format("sunlit 20-min average sun rate %.2f deg/min below %.2f deg/min (worst window)", a.value, a.threshold)
+              : format("sun within one body cone for %.1f min (limit %.1f min)", a.value, a.threshold);
+}
+
+std::string AlarmTracker::new_id(const char* prefix, const std::string& maneuver_id, double t_s) const {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "-t%.0f", t_s);
+  std::string id = std::string(prefix) + "-" + (maneuver_id.empty() ? std::string("idle") : maneuver_id.substr(0, 40)) + buf;
+  while (alarms_.count(id)) id += "+";
+  return id;
+}
+
+Alarm& AlarmTracker::raise(AlarmKind kind, AlarmSeverity severity, bool predicted, const std::string& id,
+                           const std::string& maneuver_id, double t_s) {
   Alarm a;
   a.id = id;
   a.kind = kind;
+  a.severity = severity;
   a.predicted = predicted;
   a.maneuver_id = maneuver_id;
   a.raised_t_s = t_s;
@@ -32,81 +65,149 @@ Alarm& AlarmTracker::raise(AlarmKind kind, bool predicted, const std::string& id
   return alarms_[id] = a;
 }
 
+void AlarmTracker::close(std::optional<std::string>& open, double t_s, ClearReason reason, std::vector<Alarm>& out) {
+  if (!open) return;
+  Alarm& a = alarms_.at(*open);
+  open.reset();
+  if (a.state != AlarmState::kRaised) return;  // acknowledged while open: done, nothing to announce
+  a.state = AlarmState::kCleared;
+  a.cleared_t_s = t_s;
+  a.clear_reason = reason;
+  out.push_back(a);
+}
+
 std::vector<Alarm> AlarmTracker::on_window(double t_s, double window_start_t_s, std::optional<double> avg,
                                            const std::string& maneuver_id) {
+  std::vector<Alarm> out;
   const bool violating = avg && *avg < thresholds_.min_avg_rate_deg_per_min;
-  if (violating && !open_rate_) {
-    std::string id = stamp_id("rate", maneuver_id, t_s);
-    while (alarms_.count(id)) id += "+";
-    Alarm& a = raise(AlarmKind::kRate, false, id, maneuver_id, t_s);
+  if (violating && !open_.rate) {
+    close(open_.rate_warning, t_s, ClearReason::kEscalated, out);
+    const std::string id = new_id("rate", maneuver_id, t_s);
+    Alarm& a = raise(AlarmKind::kRate, AlarmSeverity::kCritical, false, id, maneuver_id, t_s);
     a.window_start_t_s = window_start_t_s;
     a.window_end_t_s = t_s;
     a.value = *avg;
-    a.message = text("sunlit 20-min average sun rate %.2f deg/min below %.2f deg/min", *avg, a.threshold);
-    open_rate_ = id;
-    return {a};
+    a.message = describe(a);
+    open_.rate = id;
+    out.push_back(a);
+    return out;
   }
   if (violating) {
-    Alarm& a = alarms_.at(*open_rate_);
-    if (*avg < a.value && a.state != AlarmState::kAcknowledged) {
+    Alarm& a = alarms_.at(*open_.rate);
+    if (*avg < a.value) {
+      const bool report = a.state == AlarmState::kRaised && crossed_step(a.value, *avg, kRateReportStep);
       a.value = *avg;
       a.window_start_t_s = window_start_t_s;
       a.window_end_t_s = t_s;
+      a.message = describe(a);
+      if (report) out.push_back(a);
     }
-    return {};
+    return out;
   }
-  if (!open_rate_) return {};
-  Alarm& a = alarms_.at(*open_rate_);
-  open_rate_.reset();
-  if (a.state != AlarmState::kRaised) return {};
-  a.state = AlarmState::kCleared;
-  a.cleared_t_s = t_s;
-  return {a};
+  close(open_.rate, t_s, avg ? ClearReason::kRateRecovered : ClearReason::kEclipse, out);
+  return out;
+}
+
+std::vector<Alarm> AlarmTracker::on_projection(double t_s, std::optional<double> projected, const std::string& maneuver_id) {
+  std::vector<Alarm> out;
+  const double threshold = thresholds_.min_avg_rate_deg_per_min;
+  if (open_.rate_warning) {
+    if (!projected) {
+      close(open_.rate_warning, t_s, ClearReason::kEclipse, out);
+    } else if (*projected >= kRateWarningClearFactor * threshold) {
+      close(open_.rate_warning, t_s, ClearReason::kRateRecovered, out);
+    } else {
+      Alarm& a = alarms_.at(*open_.rate_warning);
+      if (*projected < a.value) {
+        const bool report = a.state == AlarmState::kRaised && crossed_step(a.value, *projected, kRateReportStep);
+        a.value = *projected;
+        a.window_start_t_s = t_s - (thresholds_.window_min - kRateWarningLookaheadMin) * 60.0;
+        a.window_end_t_s = a.window_start_t_s + thresholds_.window_min * 60.0;
+        a.message = describe(a);
+        if (report) out.push_back(a);
+      }
+    }
+    return out;
+  }
+  // No warning while the SSV itself is open: the CRITICAL alarm says more.
+  if (!projected || !(*projected < threshold) || open_.rate) return out;
+  const std::string id = new_id("warn-rate", maneuver_id, t_s);
+  Alarm& a = raise(AlarmKind::kRate, AlarmSeverity::kWarning, false, id, maneuver_id, t_s);
+  a.window_start_t_s = t_s - (thresholds_.window_min - kRateWarningLookaheadMin) * 60.0;
+  a.window_end_t_s = a.window_start_t_s + thresholds_.window_min * 60.0;
+  a.value = *projected;
+  a.message = describe(a);
+  open_.rate_warning = id;
+  out.push_back(a);
+  return out;
 }
 
 std::vector<Alarm> AlarmTracker::on_dwell(double t_s, double dwell_min, const math::Vec3& dir, const std::string& maneuver_id) {
-  if (open_dwell_ || !(dwell_min >= thresholds_.dwell_limit_min)) return {};
-  std::string id = stamp_id("dwell", maneuver_id, t_s);
-  while (alarms_.count(id)) id += "+";
-  Alarm& a = raise(AlarmKind::kDwell, false, id, maneuver_id, t_s);
-  a.value = dwell_min;
-  a.direction_B = dir;
-  a.window_end_t_s = t_s;
-  a.message = text("sun within one body cone for %.1f min (limit %.1f min)", dwell_min, a.threshold);
-  open_dwell_ = id;
-  return {a};
+  std::vector<Alarm> out;
+  if (!std::isfinite(dwell_min)) return out;
+  const double limit = thresholds_.dwell_limit_min;
+  const auto grow = [&](const std::string& id) {
+    Alarm& a = alarms_.at(id);
+    if (!(dwell_min > a.value)) return;
+    const bool report = a.state == AlarmState::kRaised && crossed_step(a.value, dwell_min, kDwellReportStep);
+    a.value = dwell_min;
+    a.direction_B = dir;
+    a.window_end_t_s = t_s;
+    a.message = describe(a);
+    if (report) out.push_back(a);
+  };
+  if (open_.dwell) {
+    grow(*open_.dwell);
+    return out;
+  }
+  if (dwell_min >= limit) {
+    close(open_.dwell_warning, t_s, ClearReason::kEscalated, out);
+    const std::string id = new_id("dwell", maneuver_id, t_s);
+    Alarm& a = raise(AlarmKind::kDwell, AlarmSeverity::kCritical, false, id, maneuver_id, t_s);
+    a.value = dwell_min;
+    a.direction_B = dir;
+    a.window_end_t_s = t_s;
+    a.message = describe(a);
+    open_.dwell = id;
+    out.push_back(a);
+    return out;
+  }
+  if (open_.dwell_warning) {
+    grow(*open_.dwell_warning);
+    return out;
+  }
+  if (dwell_min >= kDwellWarningFraction * limit) {
+    const std::string id = new_id("warn-dwell", maneuver_id, t_s);
+    Alarm& a = raise(AlarmKind::kDwell, AlarmSeverity::kWarning, false, id, maneuver_id, t_s);
+    a.value = dwell_min;
+    a.direction_B = dir;
+    a.window_end_t_s = t_s;
+    a.message = describe(a);
+    open_.dwell_warning = id;
+    out.push_back(a);
+  }
+  return out;
 }
 
 std::vector<Alarm> AlarmTracker::on_maneuver_change(double t_s) {
-  std::vector<Alarm> changed;
-  for (auto* open : {&open_rate_, &open_dwell_}) {
-    if (!*open) continue;
-    Alarm& a = alarms_.at(**open);
-    if (a.state == AlarmState::kRaised) {
-      a.state = AlarmState::kCleared;
-      a.cleared_t_s = t_s;
-      changed.push_back(a);
-    }
-    open->reset();
-  }
-  return changed;
+  std::vector<Alarm> out;
+  for (auto* open : {&open_.rate, &open_.dwell, &open_.rate_warning, &open_.dwell_warning})
+    close(*open, t_s, ClearReason::kManeuverEnded, out);
+  return out;
 }
 
 std::vector<Alarm> AlarmTracker::on_prediction(double t_s, const std::string& plan_id, bool rate_ssv, double min_avg,
                                                bool dwell_ssv, double max_dwell) {
   std::vector<Alarm> out;
-  if (rate_ssv && !alarms_.count("pred-rate-" + plan_id)) {
-    Alarm& a = raise(AlarmKind::kRate, true, "pred-rate-" + plan_id, plan_id, t_s);
-    a.value = min_avg;
-    a.message = text("plan predicts a sunlit 20-min average of %.2f deg/min (< %.2f)", min_avg, a.threshold);
+  const auto predict = [&](AlarmKind kind, const std::string& id, double value) {
+    if (alarms_.count(id)) return;
+    Alarm& a = raise(kind, AlarmSeverity::kWarning, true, id, plan_id, t_s);
+    a.value = value;
+    a.message = describe(a);
     out.push_back(a);
-  }
-  if (dwell_ssv && !alarms_.count("pred-dwell-" + plan_id)) {
-    Alarm& a = raise(AlarmKind::kDwell, true, "pred-dwell-" + plan_id, plan_id, t_s);
-    a.value = max_dwell;
-    a.message = text("plan predicts %.1f min of sun in one body cone (limit %.1f)", max_dwell, a.threshold);
-    out.push_back(a);
-  }
+  };
+  if (rate_ssv) predict(AlarmKind::kRate, "pred-rate-" + plan_id, min_avg);
+  if (dwell_ssv) predict(AlarmKind::kDwell, "pred-dwell-" + plan_id, max_dwell);
   return out;
 }
 
@@ -122,10 +223,13 @@ Alarm AlarmTracker::acknowledge(const std::string& id, double t_s) {
   return acknowledged;
 }
 
+bool AlarmTracker::is_open(const std::string& id) const {
+  return id == open_.rate || id == open_.dwell || id == open_.rate_warning || id == open_.dwell_warning;
+}
+
 void AlarmTracker::prune_acknowledged() {
   // An open alarm (acknowledged while its condition lasts) is still referred to by the window stream: it stays
-  // until closed and does not count against the retention (so at most two extra).
-  const auto is_open = [this](const std::string& id) { return id == open_rate_ || id == open_dwell_; };
+  // until closed and does not count against the retention (so at most four extra).
   std::size_t open = 0;
   for (const std::string& id : acknowledged_) open += is_open(id);
   auto it = acknowledged_.begin();
@@ -139,8 +243,7 @@ void AlarmTracker::prune_acknowledged() {
   }
 }
 
-void AlarmTracker::restore(std::map<std::string, Alarm> alarms, std::deque<std::string> acknowledged_order,
-                           std::optional<std::string> open_rate_id, std::optional<std::string> open_dwell_id) {
+void AlarmTracker::restore(std::map<std::string, Alarm> alarms, std::deque<std::string> acknowledged_order, OpenAlarms open) {
   const auto refuse = [](const std::string& why) { throw std::invalid_argument("alarm tracker restore: " + why); };
   std::size_t acknowledged = 0;
   for (const auto& [id, a] : alarms) {
@@ -154,16 +257,23 @@ void AlarmTracker::restore(std::map<std::string, Alarm> alarms, std::deque<std::
     if (it == alarms.end() || it->second.state != AlarmState::kAcknowledged || !listed.insert(id).second)
       refuse("acknowledged order names '" + id + "', not an acknowledged alarm listed once");
   }
-  for (const auto& [open, kind] : {std::pair{&open_rate_id, AlarmKind::kRate}, std::pair{&open_dwell_id, AlarmKind::kDwell}}) {
-    if (!*open) continue;
-    const auto it = alarms.find(**open);
-    if (it == alarms.end() || it->second.kind != kind || it->second.predicted)
-      refuse("open alarm '" + **open + "' is not a measured alarm of its kind");
+  struct Slot {
+    const std::optional<std::string>* id;
+    AlarmKind kind;
+    AlarmSeverity severity;
+  };
+  for (const Slot& s : {Slot{&open.rate, AlarmKind::kRate, AlarmSeverity::kCritical},
+                        Slot{&open.dwell, AlarmKind::kDwell, AlarmSeverity::kCritical},
+                        Slot{&open.rate_warning, AlarmKind::kRate, AlarmSeverity::kWarning},
+                        Slot{&open.dwell_warning, AlarmKind::kDwell, AlarmSeverity::kWarning}}) {
+    if (!*s.id) continue;
+    const auto it = alarms.find(**s.id);
+    if (it == alarms.end() || it->second.kind != s.kind || it->second.severity != s.severity || it->second.predicted)
+      refuse("open alarm '" + **s.id + "' is not a measured alarm of its kind and severity");
   }
   alarms_ = std::move(alarms);
   acknowledged_ = std::move(acknowledged_order);
-  open_rate_ = std::move(open_rate_id);
-  open_dwell_ = std::move(open_dwell_id);
+  open_ = std::move(open);
   prune_acknowledged();
 }
 

@@ -22,6 +22,19 @@ AlarmKind kind_from(const std::string& s) {
   throw std::invalid_argument("snapshot: unknown alarm kind '" + s + "'");
 }
 
+AlarmSeverity severity_from(const std::string& s) {
+  if (s == severity_name(AlarmSeverity::kWarning)) return AlarmSeverity::kWarning;
+  if (s == severity_name(AlarmSeverity::kCritical)) return AlarmSeverity::kCritical;
+  throw std::invalid_argument("snapshot: unknown alarm severity '" + s + "'");
+}
+
+ClearReason clear_reason_from(const std::string& s) {
+  for (ClearReason r : {ClearReason::kNone, ClearReason::kEclipse, ClearReason::kRateRecovered, ClearReason::kManeuverEnded,
+                        ClearReason::kEscalated})
+    if (s == clear_reason_name(r)) return r;
+  throw std::invalid_argument("snapshot: unknown clear reason '" + s + "'");
+}
+
 AlarmState state_from(const std::string& s) {
   if (s == "RAISED") return AlarmState::kRaised;
   if (s == "CLEARED") return AlarmState::kCleared;
@@ -33,6 +46,8 @@ json alarm_json(const Alarm& a) {
   return {{"id", a.id},
           {"kind", kind_name(a.kind)},
           {"state", state_name(a.state)},
+          {"severity", severity_name(a.severity)},
+          {"clear_reason", clear_reason_name(a.clear_reason)},
           {"predicted", a.predicted},
           {"maneuver_id", a.maneuver_id},
           {"raised_t_s", a.raised_t_s},
@@ -51,6 +66,8 @@ Alarm alarm_from(const json& j) {
   a.id = snap::value<std::string>(j, "id");
   a.kind = kind_from(snap::value<std::string>(j, "kind"));
   a.state = state_from(snap::value<std::string>(j, "state"));
+  a.severity = severity_from(snap::value<std::string>(j, "severity"));
+  a.clear_reason = clear_reason_from(snap::value<std::string>(j, "clear_reason"));
   a.predicted = snap::value<bool>(j, "predicted");
   a.maneuver_id = snap::value<std::string>(j, "maneuver_id");
   a.raised_t_s = snap::finite_number(j, "raised_t_s");
@@ -80,8 +97,11 @@ json snapshot(const AlarmTracker& t) {
   for (const auto& [id, a] : t.alarms()) alarms.push_back(alarm_json(a));
   j["alarms"] = std::move(alarms);
   j["acknowledged_order"] = t.acknowledged_order();
-  j["open_rate_id"] = t.open_rate_id() ? json(*t.open_rate_id()) : json(nullptr);
-  j["open_dwell_id"] = t.open_dwell_id() ? json(*t.open_dwell_id()) : json(nullptr);
+  const auto id_or_null = [](const std::optional<std::string>& id) { return id ? json(*id) : json(nullptr); };
+  j["open_rate_id"] = id_or_null(t.open().rate);
+  j["open_dwell_id"] = id_or_null(t.open().dwell);
+  j["open_rate_warning_id"] = id_or_null(t.open().rate_warning);
+  j["open_dwell_warning_id"] = id_or_null(t.open().dwell_warning);
   return j;
 }
 
@@ -98,8 +118,9 @@ void restore(AlarmTracker& t, const json& j) {
       if (!alarms.emplace(id, std::move(alarm)).second) throw std::invalid_argument("snapshot: alarm '" + id + "' listed twice");
     }
     const auto order = snap::value<std::vector<std::string>>(j, "acknowledged_order");
-    t.restore(std::move(alarms), std::deque<std::string>(order.begin(), order.end()), optional_id(j, "open_rate_id"),
-              optional_id(j, "open_dwell_id"));
+    AlarmTracker::OpenAlarms open{optional_id(j, "open_rate_id"), optional_id(j, "open_dwell_id"),
+                                  optional_id(j, "open_rate_warning_id"), optional_id(j, "open_dwell_warning_id")};
+    t.restore(std::move(alarms), std::deque<std::string>(order.begin(), order.end()), std::move(open));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(kAlarmTrackerSnapshotSchema) + " " + e.what());
   } catch (const json::exception& e) {

@@ -1,6 +1,6 @@
 #pragma once
 // The alarm tracker's whole state as JSON: every alarm with every field, the acknowledgement order, the open
-// rate/dwell alarm ids, and the thresholds (checked on restore: alarms judged against other thresholds would
+// alarm ids (rate, dwell and their warnings), and the thresholds (checked on restore: alarms judged against other thresholds would
 // not resume the same). A restarted thermal monitor republishes its alarms and accepts acks by their old ids.
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,7 @@
 namespace gnc::thermal {
 
 inline constexpr const char* kAlarmTrackerSnapshotSchema = "gnc.alarm_tracker";
-inline constexpr int kAlarmTrackerSnapshotVersion = 1;
+inline constexpr int kAlarmTrackerSnapshotVersion = 2;  // 2: severity, clear reason, open warnings
 
 nlohmann::json snapshot(const AlarmTracker& tracker);
 

@@ -107,6 +107,21 @@ std::vector<SsvMonitor::Completed> SsvMonitor::push(const SunSample& sample) {
   return done;
 }
 
+std::optional<double> SsvMonitor::projected_window_avg(double lookahead_min) const {
+  if (!last_ || !last_rate_ || window_.empty() || !last_->sunlit || !(lookahead_min >= 0.0) ||
+      !(lookahead_min < thresholds_.window_min))
+    return std::nullopt;
+  const double t_start = last_->t_s - (thresholds_.window_min - lookahead_min) * math::kSecondsPerMinute;
+  if (window_.front().t_s > t_start + kSameInstantS) return std::nullopt;  // began before the accumulation
+  const auto it = std::lower_bound(window_.begin(), window_.end(), t_start - kSameInstantS,
+                                   [](const Entry& e, double t) { return e.t_s < t; });
+  // The sample at or before the window's start must be sunlit too (the interval after it lies in the window).
+  const auto first = (it != window_.begin() && it->t_s > t_start + kSameInstantS) ? std::prev(it) : it;
+  if (dark_count_ - first->dark_through + (first->sunlit ? 0 : 1) != 0) return std::nullopt;
+  const double cum_start = it == first ? it->cum_deg : cumulative_angle_at(first->t_s, first->cum_deg, it->t_s, it->cum_deg, t_start);
+  return (last_cum_deg_ - cum_start + *last_rate_ * lookahead_min) / thresholds_.window_min;
+}
+
 double SsvMonitor::max_cone_dwell_min() const { return report_dwell().max_cone_dwell_min; }
 
 SsvReport SsvMonitor::report_dwell() const {

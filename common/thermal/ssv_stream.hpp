@@ -27,6 +27,11 @@ class SsvMonitor {
   // Starts a new accumulation (e.g. at a maneuver start): dwell and windows restart from nothing.
   void reset();
 
+  // Early warning (docs/design.md §6.1): the average of the window that completes lookahead_min after the last
+  // sample, its unseen part at the last sun rate. Empty when that window has an eclipsed sample so far, or began
+  // before the accumulation did.
+  std::optional<double> projected_window_avg(double lookahead_min) const;
+
   std::size_t samples_seen() const { return samples_seen_; }
   std::optional<double> last_sun_rate_deg_per_min() const { return last_rate_; }
   // Largest cone dwell so far (minutes) and its direction; six axis dwells.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The default scenario of the service graph (the README's first command runs it through deploy/run-graph.sh):
+# The default scenario of the service graph (the README's first command, deploy/run.sh, runs it this way):
 #
 #   deploy/gnc-launch --run-after deploy/scenarios/default.sh
 #
@@ -91,7 +91,8 @@ send "hold2-$RUN" hold --attitude -XVV --wait
 # noon puts the slow-sun part in the 56.8-min sunlit arc; the eigenaxis peak rate, 4.4 deg/min = 0.07 deg/s, is
 # well inside the planner's 0.2 deg/s limit.
 step "3/5  frozen-sun pitch -XVV -> ypr:180,-160,0 in 40 min from the next orbit noon"
-send "$M2" maneuver --from -XVV --to ypr:180,-160,0 --algorithm eigenaxis --duration-min 40 --start orbit-noon
+# Its screening predicts the SSV, so the planner would refuse it: --accept-ssv says the operator means it.
+send "$M2" maneuver --from -XVV --to ypr:180,-160,0 --algorithm eigenaxis --duration-min 40 --start orbit-noon --accept-ssv
 note "waiting for orbit noon, then for the live monitor's first actual SSV alarm"
 alarm=$(events await-alarm "$EVENTS" "$M2")
 note "actual SSV alarm $alarm raised"
@@ -117,7 +118,7 @@ for line in open(path):
         continue
     if e.get("event") == "alarm":
         alarms[e["alarm_id"]] = e
-actual = [a for a in alarms.values() if not a["predicted"] and a["maneuver_id"] == m2]
+actual = [a for a in alarms.values() if not a["predicted"] and a["severity"] == "CRITICAL" and a["maneuver_id"] == m2]
 if not actual:
     sys.exit("scenario: the frozen-sun pitch raised no actual SSV alarm")
 if any(a["state"] != "ACKNOWLEDGED" for a in alarms.values()):

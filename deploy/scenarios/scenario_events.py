@@ -5,8 +5,8 @@ and wait on them or summarise them. Standard library only.
   scenario_events.py await-ack   EVENTS ID [--timeout-s S]    wait for ID's COMPLETED (exit 0) or
                                                               REJECTED/FAILED/ABORTED (exit 1, reason on stderr)
   scenario_events.py await-alarm EVENTS MANEUVER_ID [--timeout-s S]
-                                                              wait for an actual (not predicted) alarm of that
-                                                              maneuver to be RAISED; prints its id
+                                                              wait for an actual (not predicted) CRITICAL alarm
+                                                              of that maneuver to be RAISED; prints its id
   scenario_events.py summary     EVENTS ID...                 the closing summary of the maneuvers and alarms
 Exit code 3 on timeout (wall clock).
 """
@@ -70,7 +70,8 @@ def await_ack(args):
 
 def await_alarm(args):
     alarm = poll(args.events, lambda ev: next((e for e in ev if e.get("event") == "alarm" and not e["predicted"]
-                                               and e["state"] == "RAISED" and e["maneuver_id"] == args.maneuver),
+                                               and e["severity"] == "CRITICAL" and e["state"] == "RAISED"
+                                               and e["maneuver_id"] == args.maneuver),
                                               None),
                  args.timeout_s, f"an actual SSV alarm of {args.maneuver}")
     print(alarm["alarm_id"])
@@ -109,7 +110,8 @@ def summary(args):
     for e in ev:
         if e.get("event") == "alarm":
             alarms.setdefault(e["alarm_id"], []).append(e)
-    print("SSV alarms (predicted = from screening the plan before it flew; actual = from the live monitor):")
+    print("SSV alarms (predicted = from screening the plan before it flew; actual = from the live monitor; "
+          "WARNING = the early band, CRITICAL = an SSV):")
     counts = {"RAISED": 0, "CLEARED": 0, "ACKNOWLEDGED": 0}
     for aid, history in alarms.items():
         last = history[-1]
@@ -123,15 +125,17 @@ def summary(args):
         if last["raised_t_s"] >= 0:
             times.append(f"raised t={last['raised_t_s']:.0f} s")
         if last["cleared_t_s"] >= 0:
-            times.append(f"cleared t={last['cleared_t_s']:.0f} s")
+            times.append(f"cleared t={last['cleared_t_s']:.0f} s ({last['clear_reason']})")
         if last["acknowledged_t_s"] >= 0:
             times.append(f"acknowledged t={last['acknowledged_t_s']:.0f} s")
-        print(f"  {'predicted' if last['predicted'] else 'ACTUAL   '} {last['kind']:5s} {aid}: {' -> '.join(seen)}"
-              f" ({', '.join(times)})")
+        unit = "deg/min" if last["kind"] == "rate" else "min"
+        print(f"  {'predicted' if last['predicted'] else 'ACTUAL   '} {last['severity']:8s} {last['kind']:5s} {aid}: "
+              f"{' -> '.join(seen)}, worst {last['value']:.2f} {unit} ({', '.join(times)})")
     if not alarms:
         print("  none")
     print(f"  {counts['RAISED']} raised, {counts['CLEARED']} cleared, {counts['ACKNOWLEDGED']} acknowledged; "
-          f"{sum(1 for h in alarms.values() if not h[-1]['predicted'])} actual")
+          f"{sum(1 for h in alarms.values() if not h[-1]['predicted'] and h[-1]['severity'] == 'CRITICAL')} actual "
+          f"CRITICAL")
     unacked = [aid for aid, h in alarms.items() if h[-1]["state"] != "ACKNOWLEDGED"]
     if unacked:
         print(f"  not acknowledged: {', '.join(unacked)}")

@@ -1,6 +1,7 @@
 #include "attitude_planner_service.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "bus/cdr_codec.hpp"
@@ -145,7 +146,7 @@ void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
     return;
   }
   if (optimal) {
-    start_optimal(std::get<maneuver::ResolvedRequest>(resolved), r.start == "now");
+    start_optimal(std::get<maneuver::ResolvedRequest>(resolved), r.start == "now", c.accept_ssv());
     return;
   }
   ++rt_.counters().commands_accepted;
@@ -156,16 +157,25 @@ void AttitudePlannerService::handle_maneuver(const gnc::GroundCommand& c) {
     rt_.ack(id, gnc::ACK_FAILED, *reason);
     return;
   }
-  commit(std::get<maneuver::Plan>(std::move(planned)));
+  commit(std::get<maneuver::Plan>(std::move(planned)), c.accept_ssv());
 }
 
-void AttitudePlannerService::commit(maneuver::Plan plan) {
+void AttitudePlannerService::commit(maneuver::Plan plan, bool accept_ssv) {
   const std::string id = plan.request.id;
+  if (const auto refusal = maneuver::ssv_refusal(plan.screening, accept_ssv, config_.thermal)) {
+    ++rt_.counters().commands_rejected;
+    save();
+    rt_.ack(id, gnc::ACK_REJECTED, *refusal);
+    rt_.log().info("plan " + id + " not flown: " + *refusal);
+    return;
+  }
   publish_plan(plan);
   std::ostringstream ready;
-  ready.precision(4);
-  ready << "start t=" << plan.t0_s() << " s, " << plan.request.duration_s / 60.0 << " min, predicted propellant "
-        << plan.screening.predicted_propellant_kg << " kg; " << plan.screening.verdict;
+  // Fixed notation, like every other time the tools print: a start of 11150 s is never "1.115e+04".
+  ready << std::fixed << std::setprecision(1) << "start t=" << plan.t0_s() << " s, " << plan.request.duration_s / 60.0
+        << " min, predicted propellant " << std::setprecision(3)
+        << plan.screening.predicted_propellant_kg << " kg; " << plan.screening.verdict
+        << (plan.screening.ssv.rate_ssv || plan.screening.ssv.dwell_ssv ? "; predicted SSV accepted by the command" : "");
   const std::string detail = plan.detail;
   verdict_.reset();
   executive_->commit(std::move(plan));
@@ -174,7 +184,7 @@ void AttitudePlannerService::commit(maneuver::Plan plan) {
   rt_.log().info("plan " + id + ": " + ready.str() + "; " + detail);
 }
 
-void AttitudePlannerService::start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now) {
+void AttitudePlannerService::start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now, bool accept_ssv) {
   auto prepared = optimal_->prepare(r, start_is_now);
   if (const auto* reason = std::get_if<std::string>(&prepared)) {
     ++rt_.counters().commands_rejected;
@@ -186,6 +196,7 @@ void AttitudePlannerService::start_optimal(const maneuver::ResolvedRequest& r, b
   rt_.ack(r.id, gnc::ACK_ACCEPTED);
   const std::string what = optimal_->describe(job);
   executive_->begin_planning(r.id);
+  planning_accepts_ssv_ = accept_ssv;
   save();
   rt_.ack(r.id, gnc::ACK_PLANNING, what);
   rt_.log().info("planning " + r.id + ": " + what);
@@ -216,7 +227,7 @@ void AttitudePlannerService::finish_optimal() {
     rt_.ack(outcome->id, gnc::ACK_REJECTED, "the start t=" + std::to_string(outcome->plan->t0_s()) + " s passed while the plan was screened");
     return;
   }
-  commit(std::move(*outcome->plan));
+  commit(std::move(*outcome->plan), planning_accepts_ssv_);
 }
 
 void AttitudePlannerService::on_attitude(const gnc::AttitudeState& a) {

@@ -47,9 +47,10 @@ class AttitudePlannerService {
   void handle_hold(const gnc::GroundCommand& c);
   void handle_abort(const gnc::GroundCommand& c);
   void handle_maneuver(const gnc::GroundCommand& c);
-  void start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now);
+  void start_optimal(const maneuver::ResolvedRequest& r, bool start_is_now, bool accept_ssv);
   void finish_optimal();  // main loop: the worker's outcome, if any
-  void commit(maneuver::Plan plan);
+  // Publishes and flies a screened plan, or REJECTS it when its screening predicts an SSV the command did not accept.
+  void commit(maneuver::Plan plan, bool accept_ssv);
   void publish_plan(const maneuver::Plan& plan);
   void judge_completion();  // the pending end-of-maneuver verdict, once the measured attitude of its tick is in
   void fail_and_hold_measured(const std::string& id, const std::string& reason);
@@ -78,6 +79,7 @@ class AttitudePlannerService {
     math::Quat target_q_B_L;
   };
   std::optional<PendingVerdict> verdict_;
+  bool planning_accepts_ssv_ = false;  // the command being solved accepted a predicted SSV (lost with a restart, like the solve)
   std::optional<std::pair<std::string, std::string>> pending_failure_;  // id, reason: acted on at the first measurement
   std::uint64_t seq_ = 0, plan_seq_ = 0;
 

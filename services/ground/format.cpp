@@ -1,5 +1,7 @@
 #include "format.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 
 namespace gnc::ground {
@@ -61,6 +63,19 @@ const char* alarm_state_name(gnc::AlarmState s) {
 
 const char* alarm_kind_name(gnc::AlarmKind k) { return k == gnc::ALARM_RATE ? "rate" : "dwell"; }
 
+const char* alarm_severity_name(gnc::AlarmSeverity s) { return s == gnc::ALARM_WARNING ? "WARNING" : "CRITICAL"; }
+
+const char* clear_reason_name(gnc::AlarmClearReason r) {
+  switch (r) {
+    case gnc::CLEAR_NONE: return "";
+    case gnc::CLEAR_ECLIPSE: return "eclipse";
+    case gnc::CLEAR_RATE_RECOVERED: return "rate recovered";
+    case gnc::CLEAR_MANEUVER_ENDED: return "maneuver ended";
+    case gnc::CLEAR_ESCALATED: return "escalated";
+  }
+  return "unknown";
+}
+
 nlohmann::json to_json(const gnc::CommandAck& a) {
   return {{"event", "ack"}, {"t_s", a.header().stamp().t_s()}, {"command_id", text(a.command_id())},
           {"state", ack_state_name(a.state())}, {"service", text(a.header().source())}, {"reason", text(a.reason())}};
@@ -72,6 +87,8 @@ nlohmann::json to_json(const gnc::SsvAlarm& a) {
           {"alarm_id", text(a.alarm_id())},
           {"kind", alarm_kind_name(a.kind())},
           {"state", alarm_state_name(a.state())},
+          {"severity", alarm_severity_name(a.severity())},
+          {"clear_reason", clear_reason_name(a.clear_reason())},
           {"predicted", a.predicted()},
           {"maneuver_id", text(a.maneuver_id())},
           {"raised_t_s", a.raised_t_s()},
@@ -94,6 +111,9 @@ nlohmann::json to_json(const gnc::ThermalStatus& s) {
           {"sun_rate_deg_per_min", s.sun_rate_deg_per_min()},
           {"window_defined", s.window_defined()},
           {"window_avg_rate_deg_per_min", s.window_avg_rate_deg_per_min()},
+          {"min_window_avg_rate_deg_per_min", s.min_window_avg_rate_deg_per_min()},
+          {"projection_defined", s.projection_defined()},
+          {"projected_window_avg_rate_deg_per_min", s.projected_window_avg_rate_deg_per_min()},
           {"max_cone_dwell_min", s.max_cone_dwell_min()},
           {"rate_ssv", s.rate_ssv()},
           {"dwell_ssv", s.dwell_ssv()},
@@ -178,15 +198,24 @@ std::string line(const gnc::CommandAck& a) {
 }
 
 std::string line(const gnc::SsvAlarm& a) {
-  std::string out = stamp(a.header().stamp().t_s()) + (a.predicted() ? " PREDICTED ALARM " : " ALARM  ") + alarm_state_name(a.state()) +
-                    "  " + text(a.alarm_id()) + "  SSV " + alarm_kind_name(a.kind()) + ": ";
+  const bool warning = a.severity() == gnc::ALARM_WARNING;
+  std::string out = stamp(a.header().stamp().t_s()) + (warning ? " WARN   " : " ALARM  ") + (a.predicted() ? "PREDICTED " : "") +
+                    alarm_state_name(a.state()) + "  " + text(a.alarm_id()) + "  " + alarm_severity_name(a.severity()) + " " +
+                    alarm_kind_name(a.kind()) + ": ";
+  // The value is the alarm's worst so far; the same one the `alarms` list and the log show.
+  const bool open = a.state() == gnc::ALARM_RAISED && !a.predicted();
   if (a.kind() == gnc::ALARM_RATE)
-    out += "20-min sunlit average " + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) + " deg/min" +
+    out += std::string(warning && !a.predicted() ? "20-min average projected " : "20-min sunlit average ") +
+           (open ? "worst so far " : a.predicted() ? "" : "worst ") + fmt("%.2f", a.value()) + " < " + fmt("%.2f", a.threshold()) +
+           " deg/min" +
            (a.window_end_t_s() > a.window_start_t_s()
                 ? " (window " + fmt("%.0f", a.window_start_t_s()) + "-" + fmt("%.0f", a.window_end_t_s()) + " s)"
                 : std::string(a.predicted() ? " (along the plan)" : ""));
   else
-    out += "dwell " + fmt("%.1f", a.value()) + " >= " + fmt("%.1f", a.threshold()) + " min in one 16.7 deg cone";
+    out += "dwell " + std::string(open ? "so far " : "") + fmt("%.1f", a.value()) + (warning ? " min, limit " : " >= ") +
+           fmt("%.1f", a.threshold()) + " min in one 16.7 deg cone";
+  if (a.state() == gnc::ALARM_CLEARED || a.clear_reason() != gnc::CLEAR_NONE)
+    out += std::string("; cleared at t=") + fmt("%.0f", a.cleared_t_s()) + " s: " + clear_reason_name(a.clear_reason());
   return out;
 }
 
@@ -194,6 +223,7 @@ std::string line(const gnc::ThermalStatus& s) {
   std::string out = stamp(s.header().stamp().t_s()) + " THERM  " + (s.sunlit() ? "sun " : "dark") + "  rate " +
                     fmt("%5.2f", s.sun_rate_deg_per_min()) + " deg/min  20-min avg ";
   out += s.window_defined() ? fmt("%5.2f", s.window_avg_rate_deg_per_min()) : std::string("  -- ");
+  out += "  projected " + (s.projection_defined() ? fmt("%5.2f", s.projected_window_avg_rate_deg_per_min()) : std::string("  -- "));
   out += "  max dwell " + fmt("%5.1f", s.max_cone_dwell_min()) + " min  SSV " + (s.rate_ssv() ? "RATE " : "") +
          (s.dwell_ssv() ? "DWELL " : "") + (!s.rate_ssv() && !s.dwell_ssv() ? "none" : "") + "  alarms " +
          std::to_string(s.active_alarms());
@@ -203,7 +233,7 @@ std::string line(const gnc::ThermalStatus& s) {
 
 std::string line(const gnc::ManeuverPlan& p) {
   return stamp(p.header().stamp().t_s()) + " PLAN   " + text(p.plan_id()) + "  " + text(p.algorithm()) + " " +
-         text(p.from_attitude()) + " -> " + text(p.to_attitude()) + "  start " + fmt("%.0f", p.start_t_s()) + " s, " +
+         text(p.from_attitude()) + " -> " + text(p.to_attitude()) + "  start t=" + fmt("%.1f", p.start_t_s()) + " s, " +
          fmt("%.1f", p.duration_s() / 60.0) + " min, propellant " + fmt("%.2f", p.predicted_propellant_kg()) + " kg; " +
          text(p.screening());
 }
@@ -217,6 +247,29 @@ std::string line(const gnc::ServiceHealth& h) {
          (h.samples_refused() ? ", refused " + std::to_string(h.samples_refused()) + refusal_summary(h) : "") +
          (h.peers_refused() ? ", peers refused " + std::to_string(h.peers_refused()) : "") + (h.restored() ? ", restored" : "") +
          (text(h.detail()).empty() ? "" : "  " + text(h.detail()));
+}
+
+nlohmann::json progress_json(const gnc::AttitudeState& s, const gnc::ManeuverPlan& p, double propellant0_kg) {
+  const double t = s.header().stamp().t_s();
+  const double elapsed_s = std::clamp(t - p.start_t_s(), 0.0, p.duration_s());
+  return {{"event", "progress"},
+          {"t_s", t},
+          {"command_id", text(s.command_id())},
+          {"percent", 100.0 * elapsed_s / p.duration_s()},
+          {"elapsed_min", elapsed_s / 60.0},
+          {"remaining_min", (p.duration_s() - elapsed_s) / 60.0},
+          {"attitude_error_deg", s.attitude_error_deg()},
+          {"propellant_used_kg", s.propellant_kg() - propellant0_kg},
+          {"predicted_propellant_kg", p.predicted_propellant_kg()}};
+}
+
+std::string progress_line(const gnc::AttitudeState& s, const gnc::ManeuverPlan& p, double propellant0_kg) {
+  const nlohmann::json j = progress_json(s, p, propellant0_kg);
+  return stamp(s.header().stamp().t_s()) + " PROGR  " + text(s.command_id()) + "  " + fmt("%3.0f", j["percent"].get<double>()) +
+         " %  " + fmt("%.1f", j["elapsed_min"].get<double>()) + " of " + fmt("%.1f", p.duration_s() / 60.0) + " min, " +
+         fmt("%.1f", j["remaining_min"].get<double>()) + " min left  err " + fmt("%.3f", s.attitude_error_deg()) +
+         " deg  propellant " + fmt("%.2f", j["propellant_used_kg"].get<double>()) + " of " +
+         fmt("%.2f", p.predicted_propellant_kg()) + " kg predicted";
 }
 
 std::string line(const gnc::AttitudeState& s) {

@@ -17,6 +17,12 @@ namespace gnc::ground {
 const char* ack_state_name(gnc::AckState state);
 const char* alarm_state_name(gnc::AlarmState state);
 const char* alarm_kind_name(gnc::AlarmKind kind);
+// A maneuver in flight against its plan: percent, elapsed and remaining sim minutes, attitude error, propellant
+// used against the plan's prediction.
+nlohmann::json progress_json(const gnc::AttitudeState& state, const gnc::ManeuverPlan& plan, double propellant_at_start_kg);
+std::string progress_line(const gnc::AttitudeState& state, const gnc::ManeuverPlan& plan, double propellant_at_start_kg);
+const char* alarm_severity_name(gnc::AlarmSeverity severity);
+const char* clear_reason_name(gnc::AlarmClearReason reason);  // empty for CLEAR_NONE
 bool is_terminal(gnc::AckState state);
 
 nlohmann::json to_json(const gnc::CommandAck& ack);

@@ -1,7 +1,7 @@
 // gnc-ground: the operator's tool on the GN&C bus (docs/design.md §11, contract). Sends ground/command and follows
 // its ground/ack lifecycle; watches alarms, thermal status, plans and service health.
 // Exit codes: 0 success (COMPLETED, or ACCEPTED without --wait), 1 REJECTED/FAILED/ABORTED, 2 bad usage,
-// 3 timeout or nobody listening.
+// 3 timeout or nobody heard on the domain, 4 COMPLETED with actual (measured CRITICAL) SSV alarms during the maneuver.
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +11,8 @@
 #include <set>
 
 #include <CLI/CLI.hpp>
+
+#include "cli/subcommand_hint.hpp"
 
 #include "bus/bus.hpp"
 #include "runtime/service_options.hpp"
@@ -45,7 +47,10 @@ void print(const Common& c, const nlohmann::json& j, const std::string& text) {
   std::cout << (c.json ? j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) : text) << std::endl;
 }
 
-// Sends one command and follows its acks until the first decision (or a terminal state with --wait).
+constexpr int kExitCompletedWithAlarms = 4;
+
+// Sends one command and follows its acks until the first decision (or a terminal state with --wait). A maneuver
+// waited for also follows thermal/alarm: the measured CRITICAL alarms raised during it decide exit code 4.
 int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
   bus::Bus bus({c.domain, c.profiles, "gnc-ground", security_as(c, "ground-operator")});
   const std::string id = cmd.command_id().to_string();
@@ -68,6 +73,30 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
       result = 0;
     }
   };
+  std::set<std::string> actual_alarms;
+  // Progress of the maneuver waited for: a line at every tenth of its duration, from its plan and the flown state.
+  std::optional<gnc::ManeuverPlan> plan;
+  int printed_tenths = 0;
+  std::optional<double> propellant_at_start_kg;
+  if (wait && cmd.kind() == gnc::GROUND_MANEUVER) {
+    h.alarm = [&](const gnc::SsvAlarm& a) {
+      if (a.predicted() || a.severity() != gnc::ALARM_CRITICAL || a.maneuver_id().to_string() != id) return;
+      if (actual_alarms.insert(a.alarm_id().to_string()).second) print(c, ground::to_json(a), ground::line(a));
+    };
+    h.plan = [&](const gnc::ManeuverPlan& p) {
+      if (p.plan_id().to_string() == id) plan = p;
+    };
+    h.attitude = [&](const gnc::AttitudeState& s) {
+      if (s.command_id().to_string() != id) return;
+      if (!propellant_at_start_kg) propellant_at_start_kg = s.propellant_kg();
+      if (!plan || !(plan->duration_s() > 0.0)) return;
+      const double fraction = (s.header().stamp().t_s() - plan->start_t_s()) / plan->duration_s();
+      const int tenths = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
+      if (tenths <= printed_tenths || tenths >= 10 || fraction < 0.0) return;
+      printed_tenths = tenths;
+      print(c, ground::progress_json(s, *plan, *propellant_at_start_kg), ground::progress_line(s, *plan, *propellant_at_start_kg));
+    };
+  }
   ground::GroundClient client(bus, h, true);
   if (!client.send(cmd, std::chrono::seconds(10))) {
     std::cerr << "gnc-ground: no service is listening on ground/command (domain " << c.domain << ")\n";
@@ -80,6 +109,15 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
     return 3;
   }
   if (*result != 0 && !c.json) std::cerr << "gnc-ground: " << id << " failed: " << last_reason << '\n';
+  if (*result == 0 && wait && cmd.kind() == gnc::GROUND_MANEUVER) {
+    // Alarms and acks come from different writers: take the alarms already on their way.
+    const auto settle = clock_type::now() + std::chrono::milliseconds(500);
+    while (clock_type::now() < settle) client.pump(std::chrono::milliseconds(50));
+    if (!actual_alarms.empty()) {
+      std::cerr << "gnc-ground: " << id << " completed with " << actual_alarms.size() << " actual SSV alarm(s)\n";
+      return kExitCompletedWithAlarms;
+    }
+  }
   return *result;
 }
 
@@ -92,6 +130,7 @@ gnc::GroundCommand base_command(gnc::GroundCommandKind kind, const std::string& 
   cmd.duration_min(0.0);
   cmd.time_scale(0.0);
   cmd.ack_all(false);
+  cmd.accept_ssv(false);
   return cmd;
 }
 
@@ -100,6 +139,9 @@ void set_text(gnc::GroundCommand& cmd, void (gnc::GroundCommand::*setter)(const 
   if (value.size() > 64) throw std::length_error(std::string(name) + " longer than 64 characters");
   (cmd.*setter)(value);
 }
+
+// A service publishes system/health once a wall second: this long without a sample means nobody is there.
+constexpr std::chrono::seconds kNobodyHeardAfter{5};
 
 struct WatchOptions {
   bool alarms = false, status = false, attitude = false, health = false, liveliness = false;
@@ -170,10 +212,32 @@ int run_watch(const Common& c, const WatchOptions& w) {
     h.attitude = {};
     h.plan = {};
   }
+  // Heard: any sample at all. A watch on a domain where nobody talks says so instead of printing nothing.
+  bool heard = false;
+  const auto heard_too = [&heard](auto& handler) {
+    if (!handler) return;
+    handler = [&heard, inner = handler](const auto& sample) {
+      heard = true;
+      inner(sample);
+    };
+  };
+  heard_too(h.ack);
+  heard_too(h.alarm);
+  heard_too(h.status);
+  heard_too(h.attitude);
+  heard_too(h.plan);
+  if (!h.health) h.health = [](const gnc::ServiceHealth&) {};
+  heard_too(h.health);
   ground::GroundClient client(bus, h);
   const auto start = clock_type::now();
+  bool told_silence = false;
   while (!runtime::shutdown_requested()) {
     client.pump(std::chrono::milliseconds(50));
+    if (!heard && !told_silence && clock_type::now() - start > kNobodyHeardAfter) {
+      told_silence = true;
+      std::cerr << "gnc-ground: nothing heard on domain " << c.domain << " after " << kNobodyHeardAfter.count()
+                << " s: no GN&C service is running there (or none this identity may read); still listening\n";
+    }
     const auto now = clock_type::now();
     if (status_seen && !gap_open && now - last_status_wall > std::chrono::milliseconds(1500) &&
         now - last_attitude_wall < std::chrono::milliseconds(1000)) {
@@ -183,26 +247,42 @@ int run_watch(const Common& c, const WatchOptions& w) {
     }
     if (w.duration_s > 0 && clock_type::now() - start > std::chrono::duration<double>(w.duration_s)) break;
   }
+  if (!heard) {
+    std::cerr << "gnc-ground: nothing was heard on domain " << c.domain << '\n';
+    return 3;
+  }
   return 0;
 }
 
+// Lists the durable plan or alarm topic. "No alarms" is only said once the service that owns the topic has been
+// heard (its health): on a domain where it does not run, nothing is known, and that is exit 3.
 int run_listing(const Common& c, bool plans, double listen_s) {
   bus::Bus bus({c.domain, c.profiles, "gnc-ground-list", security_as(c, "viewer")});
   std::map<std::string, gnc::SsvAlarm> alarms;
   std::map<std::string, gnc::ManeuverPlan> plan_list;
+  const std::string owner = plans ? "gnc-attitude-planner" : "gnc-thermal-monitor";
+  bool owner_heard = false;
   ground::Handlers h;
   if (plans) h.plan = [&](const gnc::ManeuverPlan& p) { plan_list[p.plan_id().to_string()] = p; };
   else h.alarm = [&](const gnc::SsvAlarm& a) { alarms[a.alarm_id().to_string()] = a; };
+  h.health = [&](const gnc::ServiceHealth& health) { owner_heard = owner_heard || ground::text(health.service()) == owner; };
   ground::GroundClient client(bus, h);
-  const auto until = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(listen_s));
-  while (clock_type::now() < until && !runtime::shutdown_requested()) client.pump(std::chrono::milliseconds(50));
-  if (plans) {
-    if (plan_list.empty() && !c.json) std::cout << "no plan published\n";
-    for (const auto& [id, p] : plan_list) print(c, ground::to_json(p, false), ground::line(p));
-  } else {
-    if (alarms.empty() && !c.json) std::cout << "no alarms\n";
-    for (const auto& [id, a] : alarms) print(c, ground::to_json(a), ground::line(a));
+  const auto start = clock_type::now();
+  const auto listen = std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(listen_s));
+  // Past --listen-s, wait a little more for the owner's health only (discovery with authentication takes seconds).
+  while (!runtime::shutdown_requested()) {
+    const auto waited = clock_type::now() - start;
+    if (waited >= listen && (owner_heard || waited >= listen + kNobodyHeardAfter)) break;
+    client.pump(std::chrono::milliseconds(50));
   }
+  for (const auto& [id, p] : plan_list) print(c, ground::to_json(p, false), ground::line(p));
+  for (const auto& [id, a] : alarms) print(c, ground::to_json(a), ground::line(a));
+  if (!owner_heard && plan_list.empty() && alarms.empty()) {
+    std::cerr << "gnc-ground: " << owner << " not heard on domain " << c.domain << ": " << (plans ? "plans" : "alarms")
+              << " unknown\n";
+    return 3;
+  }
+  if (!c.json && plan_list.empty() && alarms.empty()) std::cout << (plans ? "no plan published" : "no alarms") << '\n';
   return 0;
 }
 
@@ -214,21 +294,27 @@ int main(int argc, char** argv) {
   Common c;
   app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200))->capture_default_str();
   app.add_flag("--json", c.json, "One JSON object per line");
-  app.add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
+  // Before the subcommand too (gnc-ground --timeout-s 8 hold), but refused with a subcommand that waits for no ack.
+  auto* top_timeout = app.add_option("--timeout-s", c.timeout_s,
+                                     "Wall-clock limit for waiting on acks (maneuver, hold, abort, ack, time-scale, rendezvous)")
+                          ->check(CLI::Range(0.1, 86400.0))
+                          ->capture_default_str();
   app.add_option("--dds-profiles", c.profiles, "Fast DDS XML profiles");
   app.add_option("--identity", c.security.identity,
                  "DDS-Security identity in the PKI (default: ground-operator to command, viewer to watch and list)");
   runtime::add_security_options(app, c.security);
-  // Accept the common options after the subcommand name as well.
+  // Accept the common options after the subcommand name as well; --timeout-s only where acks are waited for.
   const auto add_common = [&](CLI::App* sub) {
     sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200));
     sub->add_flag("--json", c.json, "One JSON object per line");
-    sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0));
+  };
+  const auto add_timeout = [&](CLI::App* sub) {
+    sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
   };
 
   std::string id, to, from, algorithm = "eigenaxis", start = "now", attitude, alarm_id;
   double duration_min = 93.0, scale = 0.0;
-  bool wait = false, ack_all = false;
+  bool wait = false, ack_all = false, accept_ssv = false;
 
   auto* man = app.add_subcommand("maneuver", "Plan and fly a maneuver");
   add_common(man);
@@ -237,7 +323,11 @@ int main(int argc, char** argv) {
   man->add_option("--algorithm", algorithm, "eigenaxis | opm | tcopm")->capture_default_str();
   man->add_option("--duration-min", duration_min, "Maneuver duration, minutes")->capture_default_str();
   man->add_option("--start", start, "now | orbit-noon | t=S (sim seconds)")->capture_default_str();
-  man->add_flag("--wait", wait, "Wait for COMPLETED (exit 0) or REJECTED/FAILED/ABORTED (exit 1)");
+  man->add_flag("--wait", wait,
+                "Wait for COMPLETED (exit 0; 4 if actual SSV alarms were raised during it) or REJECTED/FAILED/ABORTED (exit 1), "
+                "with a progress line every tenth of the maneuver");
+  man->add_flag("--accept-ssv", accept_ssv, "Fly the plan even if its screening predicts an SSV (otherwise REJECTED)");
+  add_timeout(man);
   man->add_option("--id", id, "Command id (default: generated)");
 
   auto* hold = app.add_subcommand("hold", "Hold an LVLH attitude (default: the current one)");
@@ -245,17 +335,20 @@ int main(int argc, char** argv) {
   hold->add_option("--attitude", attitude, "+XVV, -XVV or ypr:Y,P,R");
   hold->add_flag("--wait", wait, "Wait for COMPLETED");
   hold->add_option("--id", id, "Command id");
+  add_timeout(hold);
 
   auto* abort = app.add_subcommand("abort", "Abort the maneuver in progress (the planner holds the current attitude)");
   add_common(abort);
   abort->add_flag("--wait", wait, "Wait for COMPLETED");
   abort->add_option("--id", id, "Command id");
+  add_timeout(abort);
 
   auto* ack = app.add_subcommand("ack", "Acknowledge an SSV alarm");
   add_common(ack);
   ack->add_option("alarm_id", alarm_id, "Alarm id (see `alarms`)");
   ack->add_flag("--all", ack_all, "Acknowledge every alarm");
   ack->add_option("--id", id, "Command id");
+  add_timeout(ack);
 
   auto* ts = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
   add_common(ts);
@@ -271,6 +364,7 @@ int main(int argc, char** argv) {
         return "";
       });
   ts->add_option("--id", id, "Command id");
+  add_timeout(ts);
 
   WatchOptions w;
   auto* watch = app.add_subcommand("watch", "Live events: acks, alarms, plans, status, service liveliness");
@@ -299,13 +393,20 @@ int main(int argc, char** argv) {
   ground::RendezvousOptions rendezvous_options;
   auto* rendezvous = ground::add_rendezvous_subcommand(app, rendezvous_options);
   add_common(rendezvous);
+  add_timeout(rendezvous);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gnc-ground: error: " << e.what() << " (see --help)\n";
+    const auto unknown = cli::unknown_subcommand(app, std::vector<std::string>(argv + 1, argv + argc));
+    std::cerr << "gnc-ground: error: " << (unknown ? *unknown : std::string(e.what())) << " (see --help)\n";
+    return 2;
+  }
+  if (top_timeout->count() > 0 && (*watch || *plans || *alarms || *echo)) {
+    std::cerr << "gnc-ground: error: --timeout-s limits the wait for acks; " << app.get_subcommands().front()->get_name()
+              << " waits for none (watch and echo have --duration-s, plans and alarms --listen-s)\n";
     return 2;
   }
   runtime::install_shutdown_handlers();
@@ -319,6 +420,7 @@ int main(int argc, char** argv) {
       if (start.size() > 32) throw std::length_error("--start longer than 32 characters");
       cmd.start(start);
       cmd.duration_min(duration_min);  // validated by the planner, which answers REJECTED with the reason
+      cmd.accept_ssv(accept_ssv);
       return run_command(c, cmd, wait);
     }
     if (*hold) {

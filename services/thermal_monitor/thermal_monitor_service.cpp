@@ -20,6 +20,21 @@ gnc::AlarmState to_wire(thermal::AlarmState s) {
   return gnc::ALARM_RAISED;
 }
 
+gnc::AlarmSeverity to_wire(thermal::AlarmSeverity s) {
+  return s == thermal::AlarmSeverity::kWarning ? gnc::ALARM_WARNING : gnc::ALARM_CRITICAL;
+}
+
+gnc::AlarmClearReason to_wire(thermal::ClearReason r) {
+  switch (r) {
+    case thermal::ClearReason::kNone: return gnc::CLEAR_NONE;
+    case thermal::ClearReason::kEclipse: return gnc::CLEAR_ECLIPSE;
+    case thermal::ClearReason::kRateRecovered: return gnc::CLEAR_RATE_RECOVERED;
+    case thermal::ClearReason::kManeuverEnded: return gnc::CLEAR_MANEUVER_ENDED;
+    case thermal::ClearReason::kEscalated: return gnc::CLEAR_ESCALATED;
+  }
+  return gnc::CLEAR_NONE;
+}
+
 const char* state_name(thermal::AlarmState s) {
   return s == thermal::AlarmState::kRaised ? "RAISED" : s == thermal::AlarmState::kCleared ? "CLEARED" : "ACKNOWLEDGED";
 }
@@ -67,6 +82,8 @@ void ThermalMonitorService::publish(const thermal::Alarm& alarm, double t_s) {
   m.header(bus::make_header(rt_.name(), ++alarm_seq_, t_s, 0));
   m.kind(to_wire(alarm.kind));
   m.state(to_wire(alarm.state));
+  m.severity(to_wire(alarm.severity));
+  m.clear_reason(to_wire(alarm.clear_reason));
   m.predicted(alarm.predicted);
   m.maneuver_id(alarm.maneuver_id.substr(0, 48));
   m.raised_t_s(alarm.raised_t_s);
@@ -80,7 +97,10 @@ void ThermalMonitorService::publish(const thermal::Alarm& alarm, double t_s) {
   m.message(alarm.message.substr(0, 160));
   if (!alarm_writer_->write(m)) ++rt_.counters().errors;
   alarms_on_bus_.insert(alarm.id);
-  rt_.log().info(std::string(alarm.predicted ? "predicted alarm " : "alarm ") + alarm.id + " " + state_name(alarm.state) + ": " + alarm.message);
+  std::string line = std::string(thermal::severity_name(alarm.severity)) + (alarm.predicted ? " predicted alarm " : " alarm ") + alarm.id +
+                     " " + state_name(alarm.state) + ": " + alarm.message;
+  if (alarm.state == thermal::AlarmState::kCleared) line += std::string("; cleared: ") + thermal::clear_reason_name(alarm.clear_reason);
+  rt_.log().info(line);
   dirty_ = true;
 }
 
@@ -130,6 +150,10 @@ void ThermalMonitorService::process(const gnc::EphemerisState& e, const gnc::Att
     ++rt_.counters().errors;
     rt_.log().warn(std::string("sample rejected: ") + err.what());
   }
+  const auto projected = monitor_.projected_window_avg(thermal::kRateWarningLookaheadMin);
+  emit(alarms_.on_projection(t, projected, maneuver_id_));
+  status.projection_defined(projected.has_value());
+  status.projected_window_avg_rate_deg_per_min(projected.value_or(0.0));
   const thermal::SsvReport r = monitor_.report();
   emit(alarms_.on_dwell(t, r.max_cone_dwell_min, r.max_cone_dwell_dir_B, maneuver_id_));
   status.header(bus::make_header(rt_.name(), ++seq_, t, last_tick_));

@@ -377,7 +377,7 @@ int forge_commands(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"gnc-test-forger: forged samples and malformed ground commands from an authorised peer (tests only)"};
+  CLI::App app{"gnc-test-forger: forged samples and malformed ground commands from an authorised peer (tests only)", "gnc-test-forger"};
   app.add_option("mode", o.mode, "samples | commands")->required()->check(CLI::IsMember({"samples", "commands"}));
   app.add_option("--domain", o.domain, "DDS domain")->required();
   app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles");

@@ -1,6 +1,7 @@
 // gnc-analyze: offline analyses over the iss-gnc models (docs/design.md §12). Exit codes: 0 success, 2 bad input.
 #include <iostream>
 
+#include "cli/subcommand_hint.hpp"
 #include "cli_error.hpp"
 #include "cmd_rendezvous.hpp"
 #include "commands.hpp"
@@ -9,7 +10,7 @@
 
 int main(int argc, char** argv) {
   using namespace gnc::analyze;
-  CLI::App app{"gnc-analyze: offline ISS ephemeris, SSV thermal screening and planning analyses (no DDS)"};
+  CLI::App app{"gnc-analyze: offline ISS ephemeris, SSV thermal screening and planning analyses (no DDS)", "gnc-analyze"};
   app.require_subcommand(1);
   GlobalOptions global;
   app.add_option("--config", global.config_path, "Mission parameter file (JSON)")->capture_default_str();
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gnc-analyze: error: " << e.what() << " (see --help)\n";
+    const auto unknown = gnc::cli::unknown_subcommand(app, std::vector<std::string>(argv + 1, argv + argc));
+    std::cerr << "gnc-analyze: error: " << (unknown ? *unknown : std::string(e.what())) << " (see --help)\n";
     return 2;
   } catch (const InputError& e) {
     std::cerr << "gnc-analyze: error: " << e.what() << '\n';

@@ -28,6 +28,14 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 ALGS = ["eigenaxis", "opm", "tcopm"]
+# One colour per algorithm in every plot (Okabe-Ito, readable by colour-blind readers). Explicit, because gnuplot
+# otherwise colours curves by their position in each plot command, which the eclipse shading shifts.
+ALG_COLOURS = {"eigenaxis": "#0072b2", "opm": "#d55e00", "tcopm": "#009e73"}
+ECLIPSE_COLOUR, THRESHOLD_COLOUR = "#c8c8c8", "#cc0000"
+
+
+def colour(alg):
+    return "lc rgb '%s'" % ALG_COLOURS[alg]
 DIRECTIONS = [("+XVV", "-XVV"), ("-XVV", "+XVV")]
 
 
@@ -165,8 +173,8 @@ def gnuplot(script):
 def plots(outdir, dats, beta, title, start_min=0.0):
     """dats: {alg: path}. One PNG each for attitude angles, sun rate and 20-min average."""
     case = "beta %d deg, start %s" % (beta, "at orbit noon" if not start_min else "%g min after orbit noon" % start_min)
-    ecl = ("'%s' using 1:($7*100) with filledcurves x1 fs solid 0.5 noborder lc rgb '#c8c8c8' title 'eclipse'"
-           % dats["opm"])
+    ecl = ("'%s' using 1:($7*100) with filledcurves x1 fs solid 0.5 noborder lc rgb '%s' title 'eclipse'"
+           % (dats["opm"], ECLIPSE_COLOUR))
     files = []
     common = ("set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,10'\nset grid\nset key outside right\n"
               "set xlabel 'time from maneuver start (min)'\nset xrange [0:93]\n")
@@ -175,24 +183,45 @@ def plots(outdir, dats, beta, title, start_min=0.0):
         png = os.path.join(outdir, "%s_beta%d_%s.png" % (title, beta, angle))
         s = common + "set output '%s'\nset ylabel '%s (deg, LVLH 3-2-1)'\n" % (png, angle)
         s += "set title '%s angle, %s (seed Fig. 6-7 style)'\nset yrange [*:*]\n" % (angle, case)
-        s += "plot " + ", ".join("'%s' using 1:%d with lines lw %d title '%s'" % (dats[a], col, 4 - i, a)
+        s += "plot " + ", ".join("'%s' using 1:%d with lines lw %d %s title '%s'" % (dats[a], col, 4 - i, colour(a), a)
                                  for i, a in enumerate(ALGS)) + "\n"
         gnuplot(s)
         files.append(png)
     png = os.path.join(outdir, "%s_beta%d_sun_rate.png" % (title, beta))
     s = common + "set output '%s'\nset ylabel 'body-frame sun rate (deg/min)'\nset yrange [0:12]\n" % png
     s += "set title 'sun rate in the body frame, %s (eclipse shaded)'\n" % case
-    s += "plot " + ecl + ", " + ", ".join("'%s' using 1:5 with lines lw 1.5 title '%s'" % (dats[a], a) for a in ALGS) + "\n"
+    s += "plot " + ecl + ", " + ", ".join("'%s' using 1:5 with lines lw 1.5 %s title '%s'" % (dats[a], colour(a), a)
+                                          for a in ALGS) + "\n"
     gnuplot(s)
     files.append(png)
     png = os.path.join(outdir, "%s_beta%d_avg20.png" % (title, beta))
     s = common + "set output '%s'\nset ylabel 'forward 20-min average sun rate (deg/min)'\nset yrange [0:8]\n" % png
     s += "set title 'forward 20-min average (fully sunlit windows only), %s; SSV below 1.67 deg/min'\n" % case
-    s += ("plot " + ecl + ", 1.67 with lines dt 2 lw 2 lc rgb 'red' title '1.67 deg/min', " +
-          ", ".join("'%s' using 1:6 with lines lw 2 title '%s'" % (dats[a], a) for a in ALGS) + "\n")
+    s += ("plot " + ecl + ", " + THRESHOLD + ", " +
+          ", ".join("'%s' using 1:6 with lines lw 2 %s title '%s'" % (dats[a], colour(a), a) for a in ALGS) + "\n")
     gnuplot(s)
     files.append(png)
     return files
+
+
+THRESHOLD = "1.67 with lines dt 2 lw 2 lc rgb '%s' title '1.67 deg/min'" % THRESHOLD_COLOUR
+
+
+def beta_table_script(dat):
+    """The plans made at each beta: the OPM's and the TCOPM's worst window."""
+    return ("set ylabel 'min sunlit 20-min average (deg/min)'\nset yrange [0:*]\n"
+            "set title 'plans made at each beta: OPM vs TCOPM worst window (seed Fig. 9-10 style)'\n"
+            "plot '%s' using 1:3 with linespoints lw 2 %s title 'opm (plan S integral)', "
+            "'%s' using 1:2 with linespoints lw 2 %s title 'tcopm (closed-loop flight)', %s\n"
+            % (dat, colour("opm"), dat, colour("tcopm"), THRESHOLD))
+
+
+def reflown_script(dat):
+    """The beta-0 plans re-flown under each beta."""
+    return ("set ylabel 'min sunlit 20-min average (deg/min)'\nset yrange [0:*]\n"
+            "set title 'beta-0 plans re-flown under each beta (LVLH attitude history kept)'\n"
+            "plot " + ", ".join("'%s' using 1:%d with linespoints lw 2 %s title '%s'" % (dat, i + 2, colour(alg), alg)
+                                for i, alg in enumerate(ALGS)) + ", " + THRESHOLD + "\n")
 
 
 def sweep_plot(outdir, path_dat, png_name, ycol_title):
@@ -281,12 +310,7 @@ def main():
                 f.write("%g %s %s %.4f\n" % (beta, "NaN" if tc_min is None else "%.4f" % tc_min,
                                              "NaN" if opm_avg is None or th.get("windows", 0) == 0
                                              else "%.4f" % (opm_avg / 20.0), th.get("ratio_to_opm", float("nan"))))
-        pngs.append(sweep_plot(outdir, dat, "beta_table_rate.png",
-                               "set ylabel 'min sunlit 20-min average (deg/min)'\nset yrange [0:*]\n"
-                               "set title 'plans made at each beta: OPM vs TCOPM worst window (seed Fig. 9-10 style)'\n"
-                               "plot '%s' using 1:3 with linespoints lw 2 title 'OPM (plan S integral)', "
-                               "'%s' using 1:2 with linespoints lw 2 title 'TCOPM (closed-loop flight)', "
-                               "1.67 with lines dt 2 lw 2 lc rgb 'red' title '1.67 deg/min'\n" % (dat, dat)))
+        pngs.append(sweep_plot(outdir, dat, "beta_table_rate.png", beta_table_script(dat)))
         dat2 = os.path.join(tmp, "reflown.dat")
         with open(dat2, "w") as f:
             rows = zip(*[reflown[alg]["betas"] for alg in ALGS])
@@ -294,12 +318,7 @@ def main():
                 f.write("%g %s\n" % (r[0]["beta_deg"], " ".join(
                     "NaN" if x["min_sunlit_avg_rate_deg_per_min"] is None else "%.4f" % x["min_sunlit_avg_rate_deg_per_min"]
                     for x in r)))
-        pngs.append(sweep_plot(outdir, dat2, "reflown_beta_sweep.png",
-                               "set ylabel 'min sunlit 20-min average (deg/min)'\nset yrange [0:*]\n"
-                               "set title 'beta-0 plans re-flown under each beta (LVLH attitude history kept)'\n"
-                               "plot " + ", ".join("'%s' using 1:%d with linespoints lw 2 title '%s'" % (dat2, i + 2, alg)
-                                                   for i, alg in enumerate(ALGS)) +
-                               ", 1.67 with lines dt 2 lw 2 lc rgb 'red' title '1.67 deg/min'\n"))
+        pngs.append(sweep_plot(outdir, dat2, "reflown_beta_sweep.png", reflown_script(dat2)))
 
     # --- markdown -------------------------------------------------------------------------------------------
     L = []

@@ -1,7 +1,7 @@
 # The real service graph (deploy/gnc-launch + default.json) driven by gnc-ground --json: Python only, one ctest per
 # case, each on its own DDS domain (see DOMAINS in test_graph.py), so the cases may run in parallel. PROCESSORS
 # tells ctest -j that each one keeps about two cores busy (a lockstep graph runs as fast as it can).
-foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_reject_abort tcopm)
+foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_reject_abort tcopm scenario_default)
   add_test(NAME graph.${case}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_graph.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
@@ -11,6 +11,8 @@ endforeach()
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
 # frozen-sun: 93 min of sim time to orbit noon, then ~20 min to the actual alarm (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.frozen_sun_alarm PROPERTIES TIMEOUT 450)
+# The main job's default scenario (deploy/scenarios/default.sh), start to summary
+set_tests_properties(graph.scenario_default PROPERTIES TIMEOUT 600)
 # TCOPM at beta -75: waits one orbit + 25 min of sim time for its start and flies 93 min (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
 # The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on

@@ -117,8 +117,9 @@ def fly_with(c, fault, algorithm="eigenaxis", fault_injection=False):
     w.wait_sim_time(5.0, 60)
     cmd = c.new_id(algorithm[:3])
     start_at = "now" if algorithm == "eigenaxis" else "orbit-noon"
+    # An optimal plan may predict the cone-dwell SSV (the OPM does not constrain it): these cases test faults.
     rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", algorithm, "--duration-min", "93",
-                            "--start", start_at], cmd, timeout_s=60)
+                            "--start", start_at, "--accept-ssv"], cmd, timeout_s=60)
     g.check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
     if algorithm != "eigenaxis":
         ready = w.wait_verdict(cmd, 120)
@@ -173,7 +174,7 @@ def case_thermal_kill_alarm(c):
     w.wait_sim_time(5.0, 60)
     exit_t = (int(o.noon_to_exit_s * 10) + 1) / 10 + 0.1
     cmd = c.new_id("fs")
-    rc, _ = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40",
+    rc, _ = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--accept-ssv", "--algorithm", "eigenaxis", "--duration-min", "40",
                           "--start", f"t={exit_t:.1f}"], cmd, timeout_s=60)
     g.check(rc == 0, f"maneuver exited {rc}")
     alarm = g.wait_actual_rate_alarm(w, cmd, exit_t, 240)

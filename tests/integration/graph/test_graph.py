@@ -1,521 +1,16 @@
 #!/usr/bin/env python3
-"""Integration tests of the real GN&C service graph (docs/design.md §14): deploy/gnc-launch starts the services of
-deploy/graph/default.json on a private DDS domain, gnc-ground --json drives them, the tests assert on what the
-ground sees (acks, plans, alarms, attitude and thermal telemetry, liveliness).
+"""Integration tests of the real GN&C service graph (docs/design.md §14) on the harness of graph_harness.py: the
+eigenaxis and optimal maneuvers, the frozen-sun alarm and its severities, malformed commands, the monitor's restart.
 
 Usage: test_graph.py CASE --bin-dir DIR --repo DIR     (cases: see CASES at the bottom)
-
-Every process a case starts (the launcher, hence every service, and every gnc-ground) carries a marker in its
-environment and gets SIGTERM if this driver dies (PR_SET_PDEATHSIG). Whatever happens (assertion, timeout,
-SIGTERM/SIGINT, the internal watchdog that fires before the ctest TIMEOUT), the cleanup stops the launcher and
-SIGKILLs anything marked that is left; on success the case also proves that the launcher stopped cleanly and that
-no service process, no marked process and no /dev/shm port segment of the domain survived. On failure the temp
-dir (launcher output, service logs, watch output) is kept and its path printed.
 Standard library only.
 """
-import argparse
-import ctypes
-import json
-import math
 import os
-import re
-import shutil
-import signal
-import subprocess
 import sys
-import tempfile
-import time
-import uuid
 
-SUPPORT_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "support")
-sys.path.insert(0, SUPPORT_DIR)
-import launcher_run  # noqa: E402  (tests/integration/support, shared with the launcher tests)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from graph_harness import *  # noqa: E402,F401,F403  (the harness; test_faults and others reach it as test_graph.X)
 
-# One DDS domain per case, so that cases can run in parallel with each other and with other tests.
-DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44, "opm": 55,
-           "optimal_reject_abort": 56, "tcopm": 57}
-MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
-WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
-WATCHDOG_OVERRIDE_S = {"frozen_sun_alarm": 420,   # 93 min of sim time to noon + 20 min to the alarm: slow when loaded
-                       "opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
-                       "tcopm": 870}  # 118 min of sim time to the start, 93 min of flight: ctest TIMEOUT 900
-EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines
-LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
-ATTEMPTS = 3
-SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner")
-SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
-LIFECYCLE = ("RECEIVED", "ACCEPTED", "PLANNING", "PLAN_READY", "EXECUTING", "COMPLETED")
-PR_SET_PDEATHSIG = 1
-
-try:
-    LIBC = ctypes.CDLL(None, use_errno=True)
-except OSError:
-    LIBC = None
-
-
-def log(msg):
-    sys.stderr.write(f"[{time.strftime('%H:%M:%S')}] {msg}\n")
-    sys.stderr.flush()
-
-
-def check(cond, msg):
-    if not cond:
-        raise AssertionError(msg)
-
-
-class Watchdog(Exception):
-    pass
-
-
-def die_with_parent():
-    """preexec_fn: SIGTERM this child if the driver dies, even by SIGKILL (ctest's own timeout)."""
-    if LIBC is not None:
-        LIBC.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
-
-
-# ---------------------------------------------------------------------------------------------- processes
-
-def proc_state(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            stat = f.read()
-    except OSError:
-        return None
-    return stat[stat.rfind(")") + 2:].split()[0]
-
-
-def alive(pid):
-    return proc_state(pid) not in (None, "Z", "X")
-
-
-def marked_processes(marker):
-    needle = f"{MARKER_VAR}={marker}".encode()
-    found = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/environ", "rb") as f:
-                env = f.read()
-        except OSError:
-            continue
-        if needle in env.split(b"\0") and alive(int(entry)):
-            found.append(int(entry))
-    return found
-
-
-def kill_group(pid, sig):
-    try:
-        os.killpg(pid, sig)
-    except (ProcessLookupError, PermissionError):
-        pass
-
-
-# ---------------------------------------------------------------------------------------------- geometry
-
-def quat_from_ypr(yaw_deg, pitch_deg, roll_deg):
-    """Hamilton q_B_L (w, x, y, z) of LVLH yaw-pitch-roll, 3-2-1 sequence (docs/design.md §4): q = qz(yaw) qy(pitch) qx(roll)."""
-    y, p, r = (math.radians(a) / 2 for a in (yaw_deg, pitch_deg, roll_deg))
-    cy, sy, cp, sp, cr, sr = math.cos(y), math.sin(y), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
-    return (cy * cp * cr + sy * sp * sr,
-            cy * cp * sr - sy * sp * cr,
-            cy * sp * cr + sy * cp * sr,
-            sy * cp * cr - cy * sp * sr)
-
-
-def angle_deg(q1, q2):
-    """Rotation angle between two attitudes (either sign of the quaternions)."""
-    dot = abs(sum(a * b for a, b in zip(q1, q2)))
-    return math.degrees(2 * math.acos(min(1.0, dot)))
-
-
-class Orbit:
-    """Circular-orbit timing from the mission parameters: mean motion and, at beta = 0, the sunlit arc around
-    orbit noon. The ISS is in the cylindrical shadow when it is behind the Earth (cos(theta) < 0, theta the orbit
-    angle from noon) and |r sin(theta)| < R, i.e. |sin(theta)| < sin(beta*) with beta* = asin(R/(R+h)) (seed eq. 6):
-    at beta = 0 eclipse entry is at theta = pi - beta* and exit at pi + beta*."""
-
-    def __init__(self, repo):
-        with open(os.path.join(repo, "deploy", "config", "iss.json")) as f:
-            cfg = json.load(f)
-        r_e = cfg["earth"]["radius_km"] * 1e3
-        a = r_e + cfg["orbit"]["altitude_km"] * 1e3
-        self.n = math.sqrt(cfg["earth"]["mu_m3_per_s2"] / a ** 3)
-        self.period_s = 2 * math.pi / self.n
-        self.beta_star = math.asin(r_e / a)
-        self.noon_to_entry_s = (math.pi - self.beta_star) / self.n   # ~28.4 min at 415 km
-        self.noon_to_exit_s = (math.pi + self.beta_star) / self.n    # eclipse exit, before the next noon
-
-
-# ---------------------------------------------------------------------------------------------- graph
-
-class Case:
-    """One case's sandbox: temp dir, marker, the launcher and the ground processes, and the cleanup."""
-
-    def __init__(self, name, bin_dir, repo):
-        self.name, self.bin_dir, self.repo = name, os.path.abspath(bin_dir), os.path.abspath(repo)
-        self.domain = DOMAINS[name]
-        self.tmp = tempfile.mkdtemp(prefix=f"gnc-graph-test-{name}-")
-        self.marker = f"{name}-{uuid.uuid4().hex}"
-        self.env = dict(os.environ, **{MARKER_VAR: self.marker})
-        self.ground_exe = os.path.join(self.bin_dir, "gnc-ground")
-        self.launcher = None
-        self.launcher_out = os.path.join(self.tmp, "launcher.out")
-        self.log_dir = os.path.join(self.tmp, "logs")
-        self.pid_file = os.path.join(self.tmp, "pids")
-        self.seen_pids = {}        # name -> set of every pid the pid file has shown
-        self.watches = []
-        self.children = []         # gnc-ground Popen objects
-        self.seq = 0
-        self.orbit = Orbit(self.repo)
-        self.ground_security = []  # e.g. ["--insecure"] for a graph started with gnc-launch --insecure
-
-    # --- launcher ---
-    def graph_with_planner_args(self, *args):
-        """A copy of default.json in the temp dir whose attitude planner gets extra arguments."""
-        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
-            graph = json.load(f)
-        for svc in graph["services"]:
-            if svc["name"] == "attitude-planner":
-                svc["args"] = list(svc.get("args", [])) + list(args)
-        path = os.path.join(self.tmp, "graph.json")
-        with open(path, "w") as f:
-            json.dump(graph, f)
-        return path
-
-    def graph_with_ephemeris_beta(self, beta_deg):
-        """A copy of default.json in the temp dir whose ephemeris builds the synthetic geometry at beta_deg."""
-        return self.graph_with_ephemeris_args({"--beta-deg": str(beta_deg)}, "graph_beta.json")
-
-    def graph_with_ephemeris_args(self, options, file_name):
-        """A copy of default.json in the temp dir whose ephemeris has these options (set or replaced)."""
-        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
-            graph = json.load(f)
-        for svc in graph["services"]:
-            if svc["name"] == "ephemeris":
-                a = list(svc.get("args", []))
-                for option, value in options.items():
-                    if option in a:
-                        a[a.index(option) + 1] = value
-                    else:
-                        a += [option, value]
-                svc["args"] = a
-        path = os.path.join(self.tmp, file_name)
-        with open(path, "w") as f:
-            json.dump(graph, f)
-        return path
-
-    def start_graph(self, *extra, graph=None):
-        argv = [os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
-                graph or os.path.join(self.repo, "deploy", "graph", "default.json"), "--domain", str(self.domain),
-                "--bin-dir", self.bin_dir, "--log-dir", self.log_dir, "--pid-file", self.pid_file, "--quiet",
-                "--stop-timeout", "5", *extra]
-        log(f"{self.name}: domain {self.domain}, temp dir {self.tmp}")
-        with open(self.launcher_out, "wb") as out:
-            self.launcher = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
-                                             env=self.env, start_new_session=True, preexec_fn=die_with_parent)
-        self.wait_for("the launcher's 'graph up' line", lambda: re.search(
-            r"^\[launcher\] +graph up: (\d+) of (\d+) services running$", self.launcher_output(), re.M), 90)
-        pids = self.wait_for("the four services in the pid file",
-                             lambda: (lambda p: p if all(n in p for n in
-                                                         ("ephemeris", "actuator-sim", "thermal-monitor",
-                                                          "attitude-planner")) else None)(self.pids()), 30)
-        log(f"{self.name}: graph up, pids {pids}")
-        return pids
-
-    def launcher_output(self):
-        return launcher_run.read_text(self.launcher_out)
-
-    def service_log(self, name):
-        return launcher_run.read_service_log(self.log_dir, name)
-
-    def pids(self):
-        pids = launcher_run.read_pid_file(self.pid_file)
-        for name, pid in pids.items():
-            self.seen_pids.setdefault(name, set()).add(pid)
-        return pids
-
-    def wait_for(self, what, predicate, timeout):
-        return launcher_run.wait_until(what, predicate, timeout, self.launcher)
-
-    def stop_graph(self, lockstep_gaps_allowed=False):
-        """SIGTERM the launcher as an operator's Ctrl-C would; it must stop every service cleanly (exit 0).
-        Unless a case kills a service on purpose, the lockstep clock must never have timed out on a tick and no
-        service may have failed a write: either means samples did not flow (the data-sharing stall of issue 3)."""
-        for w in self.watches:
-            w.stop()
-        self.pids()
-        failed_writes = [f"{n}: {l.strip()}" for n in SERVICE_LOGS for l in self.service_log(n).splitlines()
-                         if "write to" in l and "failed" in l]
-        check(not failed_writes, f"DDS writes failed: {failed_writes[:5]}")
-        if not lockstep_gaps_allowed:
-            gaps = [l.strip() for l in self.service_log("ephemeris").splitlines() if "unanswered" in l]
-            check(not gaps, f"the lockstep clock timed out on {len(gaps)} tick(s): {gaps[:3]}")
-        self.launcher.send_signal(signal.SIGTERM)
-        try:
-            rc = self.launcher.wait(30)
-        except subprocess.TimeoutExpired:
-            raise AssertionError("the launcher did not exit within 30 s of SIGTERM")
-        check(rc == 0, f"the launcher exited with {rc} after SIGTERM, expected 0 (clean stop):\n"
-              + "\n".join(self.launcher_output().splitlines()[-20:]))
-        self.assert_nothing_left()
-
-    def assert_nothing_left(self):
-        for name, pids in self.seen_pids.items():
-            for pid in pids:
-                check(not alive(pid), f"service {name} (pid {pid}) survived the launcher")
-        left = self.wait_for_no_marked(5)
-        check(not left, f"processes of this case still alive after the stop: {left}")
-        check(not os.path.exists(self.pid_file), "the launcher left its pid file behind")
-        lo = 7400 + 250 * self.domain
-        try:
-            shm = os.listdir("/dev/shm")
-        except OSError:
-            shm = []
-        ports = [f for f in shm if (m := re.fullmatch(r"fastrtps_port(\d+)", f)) and lo <= int(m.group(1)) < lo + 250]
-        check(not ports, f"Fast DDS port segments of domain {self.domain} left in /dev/shm: {ports}")
-
-    def wait_for_no_marked(self, timeout):
-        deadline = time.monotonic() + timeout
-        while (left := marked_processes(self.marker)) and time.monotonic() < deadline:
-            time.sleep(0.1)
-        return left
-
-    def cleanup(self, failed):
-        """Always runs: stop whatever is still running, SIGKILL what is left, keep the temp dir on failure."""
-        for w in self.watches:
-            w.stop()
-        for p in self.children:
-            if p.poll() is None:
-                kill_group(p.pid, signal.SIGTERM)
-        if self.launcher is not None and self.launcher.poll() is None:
-            self.launcher.send_signal(signal.SIGTERM)
-            try:
-                self.launcher.wait(20)
-            except subprocess.TimeoutExpired:
-                kill_group(self.launcher.pid, signal.SIGKILL)
-        left = self.wait_for_no_marked(3)
-        for pid in left:
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-        if left:
-            log(f"{self.name}: cleanup SIGKILLed leftover processes {left}")
-        if failed:
-            self.dump()
-            log(f"{self.name}: FAILED; logs kept in {self.tmp}")
-        else:
-            shutil.rmtree(self.tmp, ignore_errors=True)
-
-    def dump(self):
-        def tail(text, n):
-            lines = text.splitlines()
-            return "\n".join(lines[-n:])
-        sys.stderr.write(f"---- launcher output (tail):\n{tail(self.launcher_output(), 40)}\n")
-        for name in ("attitude-planner", "thermal-monitor", "actuator-sim", "ephemeris"):
-            sys.stderr.write(f"---- {name}.log (tail):\n{tail(self.service_log(name), 15)}\n")
-        for w in self.watches:
-            interesting = [l for l in w.lines() if '"event":"attitude"' not in l and '"event":"thermal"' not in l]
-            sys.stderr.write(f"---- watch {w.path} (acks/alarms/plans/liveliness, tail):\n"
-                             + "\n".join(interesting[-40:]) + "\n")
-
-    # --- ground ---
-    def ground_argv(self, *args, timeout_s=60):
-        return [self.ground_exe, "--domain", str(self.domain), *self.ground_security, "--json", "--timeout-s",
-                str(timeout_s), *args]
-
-    def health_samples(self, duration_s=3):
-        """Every system/health sample `gnc-ground echo` receives within duration_s wall seconds, as dicts."""
-        out = subprocess.run(self.ground_argv("echo", "system/health", "--duration-s", str(duration_s)),
-                             capture_output=True, text=True, env=self.env, timeout=30 + duration_s).stdout
-        samples = []
-        for line in out.splitlines():
-            try:
-                samples.append(json.loads(line))
-            except ValueError:
-                continue      # a warning on stderr
-        return [h for h in samples if "service" in h]
-
-    def watch(self):
-        w = Watch(self)
-        self.watches.append(w)
-        return w
-
-    def new_id(self, prefix):
-        self.seq += 1
-        return f"{prefix}-{self.seq}-{uuid.uuid4().hex[:8]}"
-
-    def command(self, watch, args, cmd_id, timeout_s=60):
-        """Runs `gnc-ground --json --timeout-s T ARGS --id ID` and returns (exit code, its JSON lines).
-
-        gnc-ground sends once the first ground/command reader has matched; under load the reader of the
-        service the command is for may not have matched yet and the (volatile) command is lost: no ack ever
-        comes (a gnc-ground bug, reported). Such a command is sent again with the *same* id after LOST_AFTER_S
-        wall seconds without any ack in the background watch, up to ATTEMPTS sends -- safe, since duplicate ids
-        are ignored (docs/design.md §11) -- and every resend is logged."""
-        argv = self.ground_argv(*args, "--id", cmd_id, timeout_s=timeout_s)
-        for attempt in range(1, ATTEMPTS + 1):
-            self.seq += 1
-            out_path = os.path.join(self.tmp, f"cmd-{self.seq:03d}-{cmd_id}-{attempt}.out")
-            with open(out_path, "wb") as out:
-                p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
-                                     env=self.env, start_new_session=True, preexec_fn=die_with_parent)
-            self.children.append(p)
-            t0 = time.monotonic()
-            lost = False
-            while p.poll() is None:
-                waited = time.monotonic() - t0
-                if attempt < ATTEMPTS and waited > LOST_AFTER_S and not watch.acks(cmd_id):
-                    lost = True
-                    kill_group(p.pid, signal.SIGTERM)
-                    try:
-                        p.wait(10)
-                    except subprocess.TimeoutExpired:
-                        kill_group(p.pid, signal.SIGKILL)
-                        p.wait()
-                    break
-                if waited > timeout_s + 30:
-                    kill_group(p.pid, signal.SIGKILL)
-                    raise AssertionError(f"gnc-ground {' '.join(args)} did not exit within {timeout_s + 30} s")
-                time.sleep(0.1)
-            with open(out_path, errors="replace") as f:
-                text = f.read()
-            if lost:
-                log(f"WARNING: command {cmd_id} ({' '.join(args)}) got no ack in {LOST_AFTER_S:.0f} s: "
-                    "lost before its reader matched; sending it again with the same id")
-                continue
-            events, other = [], []
-            for line in text.splitlines():
-                try:
-                    events.append(json.loads(line))
-                except ValueError:
-                    other.append(line)
-            if attempt > 1:
-                first_arrived = any(f"duplicate command {cmd_id} ignored" in self.service_log(n)
-                                    for n in ("attitude-planner", "thermal-monitor", "ephemeris"))
-                log(f"resent {cmd_id}: " + ("the first send HAD arrived (a service logged the resend as a duplicate):"
-                                            " its acks were lost" if first_arrived else
-                                            "the first send never reached the service"))
-            log(f"gnc-ground {' '.join(args)} --id {cmd_id}: exit {p.returncode}"
-                + "".join(f"\n    {e.get('state')} ({e.get('service')}) {e.get('reason', '')}" for e in events
-                          if e.get("event") == "ack")
-                + "".join(f"\n    | {line}" for line in other))
-            return p.returncode, events
-        raise AssertionError("unreachable")
-
-
-class Watch:
-    """`gnc-ground watch --json` in the background (all events: acks, alarms, plans, liveliness, gaps, and
-    attitude/thermal lines every EVERY_S sim seconds), its output kept in a file and parsed on demand.
-
-    The cases start it before the graph, as an operator's console would be: it then sees every service come up,
-    and it does not join a running lockstep graph -- which, with Fast DDS 2.9 here, intermittently stops
-    thermal/status from reaching anyone (the clock then limps on at one tick per 3 s: a service/bus bug,
-    reported with its reproduction). Short-lived gnc-ground commands still join the running graph."""
-
-    def __init__(self, case):
-        self.case = case
-        self.path = os.path.join(case.tmp, f"watch-{len(case.watches) + 1}.jsonl")
-        argv = case.ground_argv("watch", "--every-s", str(EVERY_S))
-        with open(self.path, "wb") as out:
-            self.proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
-                                         env=case.env, start_new_session=True, preexec_fn=die_with_parent)
-
-    def lines(self):
-        with open(self.path, errors="replace") as f:
-            return f.read().splitlines()
-
-    def events(self, kind=None):
-        out = []
-        for line in self.lines():
-            try:
-                e = json.loads(line)
-            except ValueError:
-                continue      # a line being written, or a warning on stderr
-            if kind is None or e.get("event") == kind:
-                out.append(e)
-        return out
-
-    def acks(self, cmd_id, state=None):
-        return [e for e in self.events("ack") if e.get("command_id") == cmd_id and (state is None or
-                                                                                      e.get("state") == state)]
-
-    def wait(self, what, predicate, timeout):
-        """Waits until predicate(events) is truthy and returns it."""
-        def probe():
-            check(self.proc.poll() is None, f"the watch exited ({self.proc.returncode}) while waiting for {what}")
-            return predicate(self.events())
-        return self.case.wait_for(what, probe, timeout)
-
-    def wait_ack(self, cmd_id, state, timeout):
-        return self.wait(f"ack {state} of {cmd_id}", lambda ev: next(
-            (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id and e.get("state") == state),
-            None), timeout)
-
-    def wait_verdict(self, cmd_id, timeout):
-        """The planner's verdict on a maneuver: its PLAN_READY or REJECTED ack, whichever comes."""
-        return self.wait(f"PLAN_READY or REJECTED of {cmd_id}", lambda ev: next(
-            (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id
-             and e.get("state") in ("PLAN_READY", "REJECTED")), None), timeout)
-
-    def wait_plan(self, plan_id, timeout):
-        return self.wait(f"the plan {plan_id}", lambda ev: next(
-            (e for e in ev if e.get("event") == "plan" and e["plan_id"] == plan_id), None), timeout)
-
-    def wait_sim_time(self, t_s, timeout):
-        return self.wait(f"sim time {t_s:.0f} s", lambda ev: next(
-            (e for e in ev if e.get("event") == "attitude" and e["t_s"] >= t_s), None), timeout)
-
-    def stop(self):
-        if self.proc.poll() is None:
-            kill_group(self.proc.pid, signal.SIGINT)   # gnc-ground deletes its participant on SIGINT
-            try:
-                self.proc.wait(10)
-            except subprocess.TimeoutExpired:
-                kill_group(self.proc.pid, signal.SIGKILL)
-                self.proc.wait()
-
-
-def acks_of(events, cmd_id=None):
-    return [e for e in events if e.get("event") == "ack" and (cmd_id is None or e.get("command_id") == cmd_id)]
-
-
-def states(acks):
-    return [a["state"] for a in acks]
-
-
-def attitude_at_or_after(watch, t_s):
-    return next((e for e in watch.events("attitude") if e["t_s"] >= t_s), None)
-
-
-def attitude_at_or_before(watch, t_s):
-    return next((e for e in reversed(watch.events("attitude")) if e["t_s"] <= t_s), None)
-
-
-def check_sunlit_edges(watch, orbit, noon_t, entry_t):
-    """The thermal status' sunlit flag (from gnc-ephemeris) must switch to eclipse at the computed entry time."""
-    status = [e for e in watch.events("thermal") if noon_t <= e["t_s"] <= entry_t + 600]
-    lit = [e["t_s"] for e in status if e["sunlit"] and e["t_s"] <= entry_t + 600]
-    dark = [e["t_s"] for e in status if not e["sunlit"]]
-    check(lit and dark, f"no thermal status around the eclipse entry at t={entry_t:.0f} s")
-    first_dark = dark[0]
-    last_lit = max(t for t in lit if t < first_dark)
-    tol = EVERY_S + 5
-    check(last_lit <= entry_t + tol and first_dark >= entry_t - tol,
-          f"sunlit flag changes between t={last_lit} and {first_dark} s, but the eclipse entry computed from "
-          f"beta* = {math.degrees(orbit.beta_star):.2f} deg is at t={entry_t:.1f} s")
-    log(f"eclipse entry: computed t={entry_t:.1f} s (noon + {(entry_t - noon_t) / 60:.2f} min, "
-        f"beta* {math.degrees(orbit.beta_star):.2f} deg), status sunlit -> eclipse between {last_lit} and {first_dark}")
-
-
-def check_lifecycle(acks, cmd_id, expect=LIFECYCLE):
-    got = states(acks)
-    check(got == list(expect), f"{cmd_id}: ack lifecycle {got}, expected {list(expect)}")
-    check(all(a["service"] == "gnc-attitude-planner" for a in acks), f"{cmd_id}: acks from {set(a['service'] for a in acks)}")
-
-
-# ---------------------------------------------------------------------------------------------- cases
 
 def case_eigenaxis(c):
     """(a) eigenaxis +XVV -> -XVV in 93 min, lockstep, beta = 0: COMPLETED, final attitude within 0.5 deg of -XVV,
@@ -560,8 +55,21 @@ def case_eigenaxis(c):
         f" ({100 * (used / predicted - 1):+.1f} %); maneuver wall time {wall:.1f} s")
     check(predicted > 0 and abs(used - predicted) <= 0.05 * predicted,
           f"propellant used {used:.3f} kg is not within 5 % of the predicted {predicted:.3f} kg")
-    actual = [a for a in w.events("alarm") if not a["predicted"] and start <= a["raised_t_s"] <= done_t]
-    check(not actual, f"actual SSV alarms during the maneuver at beta = 0: {actual}")
+    measured = [a for a in w.events("alarm") if not a["predicted"] and start <= a["raised_t_s"] <= done_t]
+    critical = [a for a in measured if a["severity"] == "CRITICAL"]
+    check(not critical, f"actual SSV alarms during the maneuver at beta = 0: {critical}")
+    # The early band: the plan's predicted longest cone dwell tells whether the flight must cross 75 % of the limit.
+    first_of = {}
+    for a in measured:
+        first_of.setdefault(a["alarm_id"], a)  # an open alarm is published again as its worst grows
+    dwell_warnings = [a for a in first_of.values() if a["severity"] == "WARNING" and a["kind"] == "dwell"]
+    band = 0.75 * 20.0
+    log(f"predicted max cone dwell {plan['max_cone_dwell_min']:.2f} min; dwell warnings {dwell_warnings}")
+    if plan["max_cone_dwell_min"] >= band + 0.5:
+        check(len(dwell_warnings) == 1 and abs(dwell_warnings[0]["value"] - band) < 0.1,
+              f"the plan predicts {plan['max_cone_dwell_min']:.1f} min of dwell: expected one dwell WARNING at 15 min")
+    elif plan["max_cone_dwell_min"] <= band - 0.5:
+        check(not dwell_warnings, f"a dwell WARNING although the plan predicts {plan['max_cone_dwell_min']:.1f} min")
     flagged = [s for s in w.events("thermal") if s["maneuver_id"] == cmd and (s["rate_ssv"] or s["dwell_ssv"])]
     check(not flagged, f"thermal status flags an SSV during the maneuver: {flagged[:3]}")
     check(any(s["maneuver_id"] == cmd for s in w.events("thermal")), "no thermal status for the maneuver")
@@ -571,7 +79,8 @@ def case_eigenaxis(c):
 def wait_actual_rate_alarm(w, cmd, after_t, timeout):
     return w.wait(f"an actual rate alarm of {cmd} raised after t={after_t:.0f} s", lambda ev: next(
         (e for e in ev if e.get("event") == "alarm" and not e["predicted"] and e["kind"] == "rate"
-         and e["state"] == "RAISED" and e["maneuver_id"] == cmd and e["raised_t_s"] > after_t), None), timeout)
+         and e["severity"] == "CRITICAL" and e["state"] == "RAISED" and e["maneuver_id"] == cmd
+         and e["raised_t_s"] > after_t), None), timeout)
 
 
 def check_sunlit_alarm(alarm, lit_from, entry_t):
@@ -583,6 +92,45 @@ def check_sunlit_alarm(alarm, lit_from, entry_t):
     check(alarm["value"] < alarm["threshold"], f"rate alarm value {alarm['value']} >= threshold {alarm['threshold']}")
 
 
+def check_early_warning(w, cmd, critical):
+    """The early band: a rate WARNING of the same maneuver RAISED before the CRITICAL alarm, from the projection of
+    the window completing 10 min ahead; CLEARED as escalated exactly when the CRITICAL one is raised."""
+    warnings = [a for a in w.events("alarm") if a["maneuver_id"] == cmd and not a["predicted"]
+                and a["severity"] == "WARNING" and a["kind"] == "rate"]
+    check(warnings, f"no rate WARNING of {cmd} before its CRITICAL alarm")
+    first = min(warnings, key=lambda a: a["raised_t_s"])
+    lead_min = (critical["raised_t_s"] - first["raised_t_s"]) / 60.0
+    log(f"WARNING {first['alarm_id']} raised at t={first['raised_t_s']} s, {lead_min:.1f} min before the CRITICAL "
+        f"alarm: {first['message']}")
+    # The projected window completes 10 min after the warning; a sun nearly at rest makes the SSV window's average
+    # fall below the threshold within those 10 min, so the lead is positive and at most about 10 min.
+    check(0.0 < lead_min <= 10.5, f"the warning led the CRITICAL alarm by {lead_min:.1f} min, expected (0, 10.5]")
+    check(first["value"] < first["threshold"], f"warning value {first['value']} >= threshold {first['threshold']}")
+    escalated = w.wait(f"{first['alarm_id']} CLEARED as escalated", lambda ev: next(
+        (e for e in ev if e.get("event") == "alarm" and e["alarm_id"] == first["alarm_id"] and e["state"] == "CLEARED"),
+        None), 30)
+    check(escalated["clear_reason"] == "escalated" and escalated["cleared_t_s"] == critical["raised_t_s"],
+          f"the warning cleared at t={escalated['cleared_t_s']} s ({escalated['clear_reason']}), the CRITICAL alarm "
+          f"was raised at t={critical['raised_t_s']} s")
+
+
+def check_waited_flight(c, flight, cmd, critical):
+    """`maneuver --wait` of a flight that raised an actual alarm: exit 4, the CRITICAL alarm among its lines, and a
+    progress line at each tenth of the maneuver (10 % ... 90 %) with the sim time matching the percent."""
+    rc, out, other = c.finish_command(flight, 60)
+    log(f"maneuver --wait exited {rc}; stderr/text: {other}")
+    check(rc == 4, f"maneuver --wait exited {rc} after a flight with an actual SSV alarm, expected 4")
+    check(any(e.get("event") == "alarm" and e["alarm_id"] == critical["alarm_id"] for e in out),
+          "maneuver --wait did not show the actual alarm")
+    progress = [e for e in out if e.get("event") == "progress"]
+    tenths = [int(e["percent"] // 10) for e in progress]
+    check(tenths == list(range(1, 10)), f"progress lines at tenths {tenths}, expected 1..9")
+    for e in progress:
+        check(abs(e["elapsed_min"] + e["remaining_min"] - 40.0) < 1e-6 and abs(e["percent"] - 2.5 * e["elapsed_min"]) < 1e-6,
+              f"inconsistent progress line {e}")
+        check(e["propellant_used_kg"] >= 0.0, f"negative propellant used in {e}")
+
+
 def case_frozen_sun_alarm(c):
     """(b) ypr:0,160,0 in 40 min from orbit noon at beta = 0: the LVLH frame turns at n = 3.87 deg/min about the
     orbit normal, which at +XVV is body -Y; the pitch, 4.4 deg/min about +Y while coasting, cancels most of it, so
@@ -592,17 +140,32 @@ def case_frozen_sun_alarm(c):
     w = c.watch()
     c.start_graph()
     w.wait_sim_time(5.0, 60)
+    frozen = ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40", "--start",
+              "orbit-noon"]
+    # Without --accept-ssv the planner refuses a plan whose screening predicts an SSV, and says which and why.
+    refused = c.new_id("fs-refused")
+    rc, out = c.command(w, frozen + ["--wait"], refused, timeout_s=60)
+    check(rc == 1, f"maneuver predicted to violate the SSV exited {rc} without --accept-ssv, expected 1 (REJECTED)")
+    reason = next((a["reason"] for a in acks_of(out, refused) if a["state"] == "REJECTED"), "")
+    check("screening predicts an SSV: rate" in reason and "--accept-ssv" in reason,
+          f"the refusal does not name the predicted rate SSV and the way to accept it: {reason!r}")
+    check(not [p for p in w.events("plan") if p["plan_id"] == refused], "the refused plan was published")
+    log(f"refused without --accept-ssv: {reason}")
+    # Accepted knowingly, and waited for: progress lines along the way, and exit 4 (completed with actual alarms).
     cmd = c.new_id("fs")
-    rc, out = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40",
-                            "--start", "orbit-noon"], cmd, timeout_s=60)
-    check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
-    check(not [a for a in acks_of(out, cmd) if a["state"] in ("REJECTED", "FAILED")], f"{cmd} refused: {out}")
+    flight = c.start_command(frozen + ["--accept-ssv", "--wait"], cmd)
+    w.wait_ack(cmd, "PLAN_READY", 60)
     plan = w.wait_plan(cmd, 30)
     noon = plan["start_t_s"]
     k = round(noon / o.period_s)
     check(k >= 1 and abs(noon - k * o.period_s) < 30,
           f"orbit-noon start at t={noon} s is not a noon (t=0 is one; period {o.period_s:.1f} s)")
     check(plan["rate_ssv"], f"the plan's screening does not predict the frozen-sun rate SSV: {plan['screening']}")
+    ready = w.wait_ack(cmd, "PLAN_READY", 10)
+    # One notation for one start time (it was "start t=5580" in the plan line and "start t=5.58e+03" in PLAN_READY).
+    check(f"start t={noon:.1f} s" in ready["reason"], f"PLAN_READY does not give the start as t={noon:.1f} s: "
+          f"{ready['reason']!r}")
+    check("predicted SSV accepted by the command" in ready["reason"], f"PLAN_READY hides the accepted SSV: {ready['reason']!r}")
     w.wait("the plan's predicted rate alarm", lambda ev: next(
         (e for e in ev if e.get("event") == "alarm" and e["predicted"] and e["kind"] == "rate"
          and e["maneuver_id"] == cmd and e["state"] == "RAISED"), None), 30)
@@ -616,6 +179,7 @@ def case_frozen_sun_alarm(c):
         f"{(alarm['raised_t_s'] - noon) / 60:.1f} min, {time.monotonic() - t0:.0f} s wall after the plan): "
         f"{alarm['message']}")
     check_sunlit_alarm(alarm, noon, entry)
+    check_early_warning(w, cmd, alarm)
     rc, out = c.command(w, ["ack", alarm["alarm_id"]], c.new_id("ack"), timeout_s=30)
     check(rc == 0, f"ack exited {rc}, expected 0 (COMPLETED)")
     ack_states = states(acks_of(out))
@@ -630,6 +194,7 @@ def case_frozen_sun_alarm(c):
     check_lifecycle(w.acks(cmd), cmd)
     check(abs(done["t_s"] - (noon + 2400)) <= 5, f"COMPLETED at t={done['t_s']} s, the plan ends at {noon + 2400}")
     check_sunlit_edges(w, o, noon, entry)
+    check_waited_flight(c, flight, cmd, alarm)
     c.stop_graph()
 
 
@@ -720,7 +285,7 @@ def case_thermal_restart(c):
     exit_t = math.ceil(o.noon_to_exit_s * 10) / 10 + 0.1       # eclipse exit of the first orbit (t=0 is noon)
     entry = o.period_s + o.noon_to_entry_s                       # the next eclipse entry
     cmd = c.new_id("tr")
-    rc, out = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40",
+    rc, out = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--accept-ssv", "--algorithm", "eigenaxis", "--duration-min", "40",
                             "--start", f"t={exit_t:.1f}"], cmd, timeout_s=60)
     check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
     w.wait_ack(cmd, "EXECUTING", 200)
@@ -812,7 +377,8 @@ def case_opm(c):
     w = c.watch()
     c.start_graph()
     w.wait_sim_time(5.0, 60)
-    args = ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start", "orbit-noon"]
+    args = ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start", "orbit-noon",
+            "--accept-ssv"]
     first = c.new_id("opm")
     rc, out = c.command(w, args, first, timeout_s=60)
     check(rc == 0, f"opm maneuver exited {rc}, expected 0 (accepted)")
@@ -971,7 +537,10 @@ def case_tcopm(c):
     w.wait_sim_time(5.0, 60)
     start_t = round(o.period_s + 25 * 60.0)
     cmd = c.new_id("tcopm")
-    args = ["maneuver", "--to", "-XVV", "--algorithm", "tcopm", "--duration-min", "93", "--start", f"t={start_t}"]
+    # At beta = -75 deg the sun re-visits one body cone for more than 20 min: the dwell SSV is predicted and accepted
+    # (the TCOPM constrains the rate test only).
+    args = ["maneuver", "--to", "-XVV", "--algorithm", "tcopm", "--duration-min", "93", "--start", f"t={start_t}",
+            "--accept-ssv"]
     rc, out = c.command(w, args, cmd, timeout_s=60)
     check(rc == 0, f"tcopm maneuver exited {rc}, expected 0 (accepted)")
     planning = w.wait_ack(cmd, "PLANNING", 30)
@@ -996,7 +565,8 @@ def case_tcopm(c):
     start, end_t = plan["start_t_s"], plan["start_t_s"] + plan["duration_s"]
     check(abs(done["t_s"] - end_t) <= 5, f"COMPLETED at t={done['t_s']} s, the plan ends at {end_t}")
     rate_alarms = [a for a in w.events("alarm") if not a["predicted"] and a["kind"] == "rate"
-                   and a["state"] == "RAISED" and a["maneuver_id"] == cmd and a["raised_t_s"] <= done["t_s"]]
+                   and a["severity"] == "CRITICAL" and a["state"] == "RAISED" and a["maneuver_id"] == cmd
+                   and a["raised_t_s"] <= done["t_s"]]
     check(not rate_alarms, f"actual rate alarms raised during the TCOPM: {rate_alarms}")
     windows = [s for s in w.events("thermal") if s["maneuver_id"] == cmd and s["window_defined"]
                and s["t_s"] <= done["t_s"]]
@@ -1021,36 +591,29 @@ def case_tcopm(c):
     c.stop_graph()
 
 
+def case_scenario_default(c):
+    """(h) The main job's scenario, deploy/scenarios/default.sh, run by the launcher as `./deploy/run.sh` does (on
+    this case's domain, normal priority): it must end with exit 0 (both maneuvers COMPLETED, an actual CRITICAL
+    alarm raised and acknowledged), and its summary must name the frozen-sun pitch's refusal-free acceptance, the
+    CRITICAL alarm with its worst value, and every alarm acknowledged."""
+    script = os.path.join(c.repo, "deploy", "scenarios", "default.sh")
+    c.start_graph("--run-after", script)
+    rc = c.launcher.wait(WATCHDOG_OVERRIDE_S["scenario_default"] - 30)
+    scenario = read_text(os.path.join(c.log_dir, "scenario.log"))
+    log("scenario output (tail):\n" + "\n".join(scenario.splitlines()[-16:]))
+    check(rc == 0, f"the default scenario ended with exit {rc}, expected 0")
+    check(re.search(r"ACTUAL\s+CRITICAL rate .*worst \d\.\d\d deg/min", scenario),
+          "the summary lists no actual CRITICAL rate alarm with its worst value")
+    check(re.search(r"\d+ raised, \d+ cleared, \d+ acknowledged; [1-9]\d* actual CRITICAL", scenario),
+          "the summary does not count the actual CRITICAL alarms")
+    check("not acknowledged:" not in scenario, "the scenario left alarms unacknowledged")
+    check("COMPLETED; propellant" in scenario, "the summary shows no completed maneuver with its propellant")
+    c.assert_nothing_left()
+
+
 CASES = {"eigenaxis": case_eigenaxis, "frozen_sun_alarm": case_frozen_sun_alarm, "malformed": case_malformed,
          "thermal_restart": case_thermal_restart, "opm": case_opm, "optimal_reject_abort": case_optimal_reject_abort,
-         "tcopm": case_tcopm}
-
-
-def run_case(cases, watchdog_s, doc):
-    """The command line of a graph test driver: CASE --bin-dir DIR --repo DIR; runs cases[CASE] on its Case under a
-    watchdog of watchdog_s(case) wall seconds (below the ctest TIMEOUT, so that the cleanup still runs)."""
-    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
-    ap.add_argument("case", choices=sorted(cases))
-    ap.add_argument("--bin-dir", required=True, help="where gnc-ground and the services are")
-    ap.add_argument("--repo", required=True, help="the source tree (deploy/gnc-launch, deploy/graph, deploy/config)")
-    args = ap.parse_args()
-    limit = watchdog_s(args.case)
-
-    def on_signal(signum, _frame):
-        raise Watchdog(f"signal {signum}" if signum != signal.SIGALRM else f"watchdog: {limit} s wall")
-    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
-        signal.signal(s, on_signal)
-    signal.alarm(limit)
-    c = Case(args.case, args.bin_dir, args.repo)
-    t0 = time.monotonic()
-    failed = True
-    try:
-        cases[args.case](c)
-        failed = False
-    finally:
-        signal.alarm(0)
-        c.cleanup(failed)
-    log(f"{args.case}: PASSED in {time.monotonic() - t0:.1f} s wall")
+         "tcopm": case_tcopm, "scenario_default": case_scenario_default}
 
 
 def main():

@@ -1,3 +1,3 @@
 gnc_unit_test(thermal_tests alarm_tracker_test.cpp ssv_closed_form_test.cpp ssv_stream_test.cpp direction_grid_test.cpp
-  alarm_tracker_bounds_test.cpp alarm_tracker_snapshot_test.cpp ssv_monitor_snapshot_test.cpp)
+  alarm_tracker_bounds_test.cpp alarm_tracker_snapshot_test.cpp ssv_monitor_snapshot_test.cpp ssv_projection_test.cpp)
 target_link_libraries(thermal_tests PRIVATE gnc_thermal gnc_trajectory)

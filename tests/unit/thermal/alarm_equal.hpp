@@ -15,6 +15,8 @@ inline void expect_same_alarm(const Alarm& a, const Alarm& b) {
   EXPECT_EQ(a.id, b.id);
   EXPECT_EQ(a.kind, b.kind) << a.id;
   EXPECT_EQ(a.state, b.state) << a.id;
+  EXPECT_EQ(a.severity, b.severity) << a.id;
+  EXPECT_EQ(a.clear_reason, b.clear_reason) << a.id;
   EXPECT_EQ(a.predicted, b.predicted) << a.id;
   EXPECT_EQ(a.maneuver_id, b.maneuver_id) << a.id;
   EXPECT_TRUE(same_bits(a.raised_t_s, b.raised_t_s)) << a.id;

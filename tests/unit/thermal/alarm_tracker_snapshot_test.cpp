@@ -24,6 +24,8 @@ std::vector<Alarm> step(AlarmTracker& t, int k) {
   if (k % 60 == 0) add(t.on_maneuver_change(t_s));
   const std::optional<double> avg = k % 17 == 5 ? std::nullopt : std::optional<double>(1.67 + std::sin(0.3 * k) / 3.0);
   add(t.on_window(t_s, t_s - 1200.0, avg, maneuver));
+  const std::optional<double> projected = k % 13 == 4 ? std::nullopt : std::optional<double>(1.67 + std::cos(0.2 * k) / 3.0);
+  add(t.on_projection(t_s, projected, maneuver));
   add(t.on_dwell(t_s, 0.5 * (k % 60), {std::cos(0.01 * k), std::sin(0.01 * k), 0.0}, maneuver));
   if (k % 45 == 7) add(t.on_prediction(t_s, "plan" + std::to_string(k), true, 1.2, k % 2 == 1, 21.5));
   if (k % 11 == 3 && !t.alarms().empty()) {
@@ -70,8 +72,11 @@ TEST(AlarmTrackerSnapshot, OldAlarmsAreAckableByTheirOldIdsAfterRestore) {
   restore(restored, json::parse(snapshot(original).dump()));
   EXPECT_EQ(restored.active_count(), 2u);
   EXPECT_EQ(restored.acknowledge(rate.at(0).id, 1400.0).state, AlarmState::kAcknowledged);
-  // The dwell alarm is still the open one: no second dwell alarm for the same maneuver.
-  EXPECT_TRUE(restored.on_dwell(1330.0, 22.0, {0, 0, 1}, "eig-1").empty());
+  // The dwell alarm is still the open one: no second dwell alarm for the same maneuver, the same one growing.
+  const auto longer = restored.on_dwell(1330.0, 22.0, {0, 0, 1}, "eig-1");
+  ASSERT_EQ(longer.size(), 1u);
+  EXPECT_EQ(longer[0].id, dwell.at(0).id);
+  EXPECT_EQ(longer[0].state, AlarmState::kRaised);
   EXPECT_EQ(restored.on_maneuver_change(1340.0).at(0).id, dwell.at(0).id);
 }
 
@@ -93,7 +98,7 @@ TEST(AlarmTrackerSnapshot, RefusesOtherSchemaThresholdsMissingKeysAndInconsisten
     }
   };
   json b = j;
-  b["version"] = 2;
+  b["version"] = 1;  // before severities and clear reasons
   refused(b, "version");
   b = j;
   b["schema"] = "gnc.ssv_monitor";
@@ -116,6 +121,12 @@ TEST(AlarmTrackerSnapshot, RefusesOtherSchemaThresholdsMissingKeysAndInconsisten
   b = j;
   b["open_rate_id"] = "no-such-alarm";
   refused(b, "open alarm");
+  b = j;
+  b["alarms"][0]["severity"] = "MILD";
+  refused(b, "unknown alarm severity");
+  b = j;
+  b["alarms"][0]["clear_reason"] = "BORED";
+  refused(b, "unknown clear reason");
   b = j;
   b["alarms"][0]["state"] = "FORGOTTEN";
   refused(b, "unknown alarm state");

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The operator tools' command lines on the bad day of a newcomer (no service graph needed):
+
+  typo        a mistyped subcommand is named, with the closest real one (gnc-ground, gnc-analyze): exit 2
+  empty       on a domain where nothing runs, `watch` says nothing was heard (exit 3) and `alarms` / `plans`
+              say the owning service was not heard (exit 3), never "no alarms"
+  usage       every tool's usage line names the tool, not the path it was started from
+  options     --timeout-s is offered only where acks are waited for; --accept-ssv on maneuver
+
+Usage: test_ground_cli.py CASE --bin-dir DIR      Standard library only.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+EMPTY_DOMAIN = 91  # no test starts services on it
+TOOLS = ("gnc-ground", "gnc-analyze", "gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor",
+         "gnc-attitude-planner", "gnc-rendezvous-planner", "gnc-test-forger")
+
+
+def run(argv, timeout=60):
+    p = subprocess.run(argv, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(cond, msg):
+    if not cond:
+        raise AssertionError(msg)
+
+
+def case_typo(b):
+    for tool, typo, meant in (("gnc-ground", "manuever", "maneuver"), ("gnc-ground", "wach", "watch"),
+                              ("gnc-analyze", "beta-yaer", "beta-year")):
+        rc, out, err = run([b(tool), typo])
+        print(f"{tool} {typo}: exit {rc}: {err.strip()}")
+        check(rc == 2, f"{tool} {typo} exited {rc}, expected 2")
+        check(f"unknown subcommand '{typo}'" in err and f"did you mean '{meant}'?" in err,
+              f"{tool} {typo} does not name the typo and the subcommand meant: {err!r}")
+    # An option's value is not taken for a subcommand.
+    rc, _, err = run([b("gnc-ground"), "--domain", "7", "manuever"])
+    check(rc == 2 and "'manuever'" in err and "'7'" not in err, f"--domain 7 manuever: {err!r}")
+
+
+def case_empty(b):
+    ground = [b("gnc-ground"), "--domain", str(EMPTY_DOMAIN)]
+    t0 = time.monotonic()
+    rc, out, err = run(ground + ["watch", "--duration-s", "6"])
+    print(f"watch on an empty domain: exit {rc} after {time.monotonic() - t0:.1f} s: {err.strip()}")
+    check(rc == 3, f"watch on an empty domain exited {rc}, expected 3")
+    check(f"nothing heard on domain {EMPTY_DOMAIN}" in err and "still listening" in err,
+          f"watch did not say, while it listened, that nothing was heard: {err!r}")
+    check(out == "", f"watch printed events on an empty domain: {out!r}")
+    for what, owner in (("alarms", "gnc-thermal-monitor"), ("plans", "gnc-attitude-planner")):
+        rc, out, err = run(ground + [what, "--listen-s", "1"])
+        print(f"{what} on an empty domain: exit {rc}: {err.strip()}")
+        check(rc == 3, f"{what} on an empty domain exited {rc}, expected 3")
+        check(f"{owner} not heard on domain {EMPTY_DOMAIN}" in err, f"{what}: {err!r}")
+        check("no alarms" not in out and "no plan" not in out, f"{what} claimed an empty list: {out!r}")
+
+
+def case_usage(b):
+    for tool in TOOLS:
+        rc, out, _ = run([b(tool), "--help"])
+        usage = next((line for line in out.splitlines() if line.startswith("Usage:")), "")
+        print(f"{tool}: {usage}")
+        check(rc == 0, f"{tool} --help exited {rc}")
+        check(usage.startswith(f"Usage: {tool} "), f"{tool}'s usage line does not name the tool: {usage!r}")
+
+
+def case_options(b):
+    ground = b("gnc-ground")
+    waits = {"maneuver", "hold", "abort", "ack", "time-scale", "rendezvous"}
+    for sub in sorted(waits | {"watch", "plans", "alarms", "echo"}):
+        rc, out, _ = run([ground, sub, "--help"])
+        check(rc == 0, f"gnc-ground {sub} --help exited {rc}")
+        offered = "--timeout-s" in out
+        print(f"gnc-ground {sub}: --timeout-s {'offered' if offered else 'not offered'}")
+        check(offered == (sub in waits), f"gnc-ground {sub} {'lacks' if sub in waits else 'offers'} --timeout-s")
+    # Before the subcommand it is accepted for the commands that wait, refused with the others (with the reason).
+    for sub in ("watch", "plans", "alarms", "echo"):
+        rc, _, err = run([ground, sub, "--timeout-s", "5"])
+        check(rc == 2, f"{sub} --timeout-s exited {rc}, expected 2 (not an option of {sub})")
+        rc, _, err = run([ground, "--domain", "91", "--timeout-s", "5", sub, *(["attitude/state"] if sub == "echo" else [])])
+        check(rc == 2 and "waits for none" in err, f"--timeout-s 5 {sub}: exit {rc}, {err!r}")
+    rc, out, _ = run([ground, "maneuver", "--help"])
+    check("--accept-ssv" in out and "4 if actual SSV alarms" in out, "maneuver --help lacks --accept-ssv or exit code 4")
+
+
+CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("case", choices=sorted(CASES))
+    ap.add_argument("--bin-dir", required=True)
+    a = ap.parse_args()
+    CASES[a.case](lambda tool: os.path.join(a.bin_dir, tool))
+    print(f"{a.case}: PASSED")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

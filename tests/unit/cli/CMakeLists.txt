@@ -1,0 +1,2 @@
+gnc_unit_test(cli_tests subcommand_hint_test.cpp)
+target_link_libraries(cli_tests PRIVATE gnc_cli)

@@ -1,5 +1,6 @@
 # Shared libraries. Domain libraries (everything but bus/, persist/ and runtime/) touch no DDS, no files, no clock;
-# persist/ holds the checkpoint files (file I/O, no DDS), bus/ the DDS layer, runtime/ the service runtime on it.
+# persist/ holds the checkpoint files and recording/ the bus recordings (file I/O, no DDS), bus/ the DDS layer,
+# runtime/ the service runtime on it.
 add_subdirectory(math)
 add_subdirectory(snapshot)
 add_subdirectory(cli)
@@ -13,6 +14,7 @@ add_subdirectory(planning)
 add_subdirectory(maneuver)
 add_subdirectory(lockstep)
 add_subdirectory(persist)
+add_subdirectory(recording)
 add_subdirectory(bus)
 add_subdirectory(runtime)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rendezvous/CMakeLists.txt)

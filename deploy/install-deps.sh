@@ -14,6 +14,8 @@ packages=(
   liblapack-dev libblas-dev
   # CRC-32 of checkpoint slots (zlib's table-sliced implementation)
   zlib1g-dev
+  # flight recordings (docs/recording.md): SQLite, and its shell for looking into one
+  libsqlite3-dev sqlite3
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the launcher, tests and docs generation

@@ -1,7 +1,9 @@
 #pragma once
 // One DomainParticipant per process, created from the named profile in deploy/dds/profiles.xml, with typed
 // writers and readers whose QoS come from the per-topic profiles (set on both sides).
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -163,6 +165,8 @@ class Writer : private fdds::DataWriterListener {
                                      static_cast<std::uint32_t>((timeout.count() % 1000) * 1000000));
     return writer_->wait_for_acknowledgments(d) == ReturnCode::RETCODE_OK;
   }
+  // KEEP_LAST depth of this writer's history (its profile's): how many samples a late or slow reader can still get.
+  std::int32_t history_depth() const { return writer_->get_qos().history().depth; }
   std::uint64_t written() const { return written_; }
   std::uint64_t failed() const { return failed_; }
   const std::string& topic_name() const { return name_; }
@@ -220,6 +224,17 @@ inline std::string handle_key(const eprosima::fastrtps::rtps::InstanceHandle_t& 
   return key;
 }
 
+// What a reader may do beyond its profile (the flight recorder's needs; a service uses neither).
+struct ReaderExtras {
+  // > 0: the profile's QoS with a KEEP_ALL history of this many samples instead of its KEEP_LAST depth, for a reader
+  // that must keep every sample through a burst its callback has not taken yet. A reliable sample that finds the
+  // history full is not acknowledged, so the writer sends it again later instead of the reader dropping it.
+  std::int32_t backlog_samples = 0;
+  // Called (on a DDS thread) for a sample without data: an instance unregistered or disposed by its writer. It
+  // carries a sequence number of the writer like a data sample, so a reader counting the writer's sequence needs it.
+  std::function<void(const fdds::SampleInfo&)> on_no_data;
+};
+
 // Typed reader with its topic's reader profile. Callbacks run on a DDS thread: hand work to the service's
 // own thread (EventQueue) rather than computing in them.
 template <typename T, typename PubSubType>
@@ -228,14 +243,31 @@ class Reader : private fdds::DataReaderListener {
   using OnSample = std::function<void(const T&, const fdds::SampleInfo&)>;
   using OnLiveliness = std::function<void(const LivelinessChange&)>;
 
-  Reader(Bus& bus, const TopicSpec& spec, OnSample on_sample, OnLiveliness on_liveliness = {})
-      : bus_(bus), name_(spec.name), on_sample_(std::move(on_sample)), on_liveliness_(std::move(on_liveliness)) {
-    reader_ = bus.subscriber()->create_datareader_with_profile(
-        bus.topic<PubSubType>(spec), "r." + std::string(spec.profile), this,
-        fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
-                                           << fdds::StatusMask::liveliness_changed()
-                                           << fdds::StatusMask::requested_deadline_missed());
-    if (!reader_) throw BusError("cannot create reader for " + name_ + " (profile r." + std::string(spec.profile) + ")");
+  Reader(Bus& bus, const TopicSpec& spec, OnSample on_sample, OnLiveliness on_liveliness = {}, ReaderExtras extras = {})
+      : bus_(bus),
+        name_(spec.name),
+        on_sample_(std::move(on_sample)),
+        on_liveliness_(std::move(on_liveliness)),
+        on_no_data_(std::move(extras.on_no_data)) {
+    const std::int32_t backlog_samples = extras.backlog_samples;
+    const std::string profile = "r." + std::string(spec.profile);
+    const auto mask = fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
+                                                         << fdds::StatusMask::liveliness_changed()
+                                                         << fdds::StatusMask::requested_deadline_missed();
+    fdds::Topic* topic = bus.topic<PubSubType>(spec);
+    if (backlog_samples > 0) {
+      fdds::DataReaderQos qos;
+      if (bus.subscriber()->get_datareader_qos_from_profile(profile, qos) != ReturnCode::RETCODE_OK)
+        throw BusError("no reader profile " + profile + " for " + name_);
+      qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+      qos.resource_limits().max_samples = backlog_samples;
+      qos.resource_limits().max_samples_per_instance = backlog_samples;
+      qos.resource_limits().allocated_samples = std::min<std::int32_t>(backlog_samples, 1000);
+      reader_ = bus.subscriber()->create_datareader(topic, qos, this, mask);
+    } else {
+      reader_ = bus.subscriber()->create_datareader_with_profile(topic, profile, this, mask);
+    }
+    if (!reader_) throw BusError("cannot create reader for " + name_ + " (profile " + profile + ")");
   }
   ~Reader() override { bus_.subscriber()->delete_datareader(reader_); }
   Reader(const Reader&) = delete;
@@ -259,7 +291,10 @@ class Reader : private fdds::DataReaderListener {
     T sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data) {
+        if (on_no_data_) on_no_data_(info);
+        continue;
+      }
       ++received_;
       if (on_sample_) on_sample_(sample, info);
     }
@@ -279,6 +314,7 @@ class Reader : private fdds::DataReaderListener {
   std::string name_;
   OnSample on_sample_;
   OnLiveliness on_liveliness_;
+  std::function<void(const fdds::SampleInfo&)> on_no_data_;
   fdds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint64_t> received_{0};

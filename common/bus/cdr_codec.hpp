@@ -15,13 +15,19 @@ std::string to_hex(const std::vector<std::uint8_t>& bytes);
 // Throws std::invalid_argument for an odd length or a non-hex digit.
 std::vector<std::uint8_t> from_hex(const std::string& hex);
 
+// The sample as the bus carries it: encapsulation header, then CDR (what a recording stores).
 template <typename T, typename PubSubType>
-std::string encode_sample(const T& sample) {
+std::vector<std::uint8_t> encode_bytes(const T& sample) {
   PubSubType type;
   T copy = sample;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&copy)());
   if (!type.serialize(&copy, &payload)) throw std::invalid_argument("cannot serialize sample");
-  return to_hex(std::vector<std::uint8_t>(payload.data, payload.data + payload.length));
+  return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
+}
+
+template <typename T, typename PubSubType>
+std::string encode_sample(const T& sample) {
+  return to_hex(encode_bytes<T, PubSubType>(sample));
 }
 
 // Throws std::invalid_argument when the bytes are not a valid encoding of T.

@@ -1,6 +1,7 @@
 #pragma once
 // DDS-Security of a participant (docs/security.md): which identity it authenticates as, where the project PKI is
 // (deploy/security/make-pki.sh makes it), and the transports it may use. Security is on unless `insecure`.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,9 @@ struct BusSecurity {
   // Transports: shared memory plus UDPv4 on loopback only, unless this names an interface address to open
   // (multi-host use; docs/security.md).
   std::string udp_interface;
+  // Messages the shared-memory port of this participant can queue before the sender drops (0: Fast DDS's 512). A
+  // reader of every stream at once (the recorder) needs more than a service reading a few: docs/recording.md.
+  std::uint32_t shm_port_queue_capacity = 0;
 };
 
 std::string default_pki_dir();

@@ -122,6 +122,32 @@ class ServiceRuntime {
     return r;
   }
 
+  // A reader that judges nothing: every sample DDS delivers (forged or not: judging is the consumers' business)
+  // goes to `on_sample` on the logic thread with its SampleInfo (writer, sequence number, reception time), and every
+  // sample without data (an instance unregistered or disposed) to `on_no_data`. For an observer that keeps what
+  // arrived (the recorder); backlog_samples as bus::ReaderExtras'.
+  template <typename T, typename PubSubType>
+  std::unique_ptr<bus::Reader<T, PubSubType>> unjudged_reader(const bus::TopicSpec& spec,
+                                                              std::function<void(const T&, const bus::fdds::SampleInfo&)> on_sample,
+                                                              std::function<void(const bus::fdds::SampleInfo&)> on_no_data,
+                                                              std::int32_t backlog_samples = 0) {
+    declare(spec, true);
+    bus::ReaderExtras extras;
+    extras.backlog_samples = backlog_samples;
+    const std::string topic(spec.name);
+    extras.on_no_data = [this, topic, g = std::move(on_no_data)](const bus::fdds::SampleInfo& info) {
+      post([this, topic, g, info] { contained_unjudged(topic, [&] { g(info); }); });
+    };
+    auto r = std::make_unique<bus::Reader<T, PubSubType>>(
+        bus_, spec,
+        [this, topic, f = std::move(on_sample)](const T& s, const bus::fdds::SampleInfo& info) {
+          post([this, topic, f, s, info] { contained_unjudged(topic, [&] { f(s, info); }); });
+        },
+        typename bus::Reader<T, PubSubType>::OnLiveliness{}, std::move(extras));
+    deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
+    return r;
+  }
+
   // Ground commands of these kinds (others are other services' business and ignored). Each new id is acked
   // RECEIVED and handed to `handler`; an id seen before (also before a restart) is ignored. Creates the
   // ground/command reader and the ground/ack writer.
@@ -143,6 +169,8 @@ class ServiceRuntime {
   // Hands work to the logic thread (bounded; refused work is counted and reported).
   bool post(std::function<void()> work);
   void wake() { events_.wake(); }
+  // Runs the work already queued without waiting (after run() returned: what a service must not drop on shutdown).
+  std::size_t run_pending() { return events_.run_for(std::chrono::milliseconds(0)); }
 
   struct Loop {
     std::function<void()> after_events;   // after each batch of events (timers, worker hand-over)
@@ -164,6 +192,16 @@ class ServiceRuntime {
     } catch (const std::exception& e) {
       ++counters_.errors;
       gate.refuse("handler error", e.what());
+    }
+  }
+  // An unjudged sample's handler that threw: counted as an error and logged (the first ones, then every 1000th).
+  template <typename F>
+  void contained_unjudged(const std::string& topic, F&& handler) {
+    try {
+      handler();
+    } catch (const std::exception& e) {
+      if (++counters_.errors <= 20 || counters_.errors % 1000 == 0)
+        log_.warn(topic + ": sample handler failed (" + std::to_string(counters_.errors) + " errors so far): " + e.what());
     }
   }
   void verify_endpoints() const;

@@ -43,7 +43,7 @@ const ParticipantTopology& Topology::of(const std::string& participant) const {
 std::set<std::string> Topology::services_reading(const std::string& topic) const {
   std::set<std::string> out;
   for (const auto& [name, p] : participants)
-    if (name != "gnc-ground" && p.reads.contains(topic)) out.insert(name);
+    if (name != "gnc-ground" && !p.observer && p.reads.contains(topic)) out.insert(name);
   return out;
 }
 
@@ -70,10 +70,14 @@ Topology load_topology(const std::string& path) {
     const std::string where = path + ": participants." + name;
     if (!p.is_object()) throw TopologyError(where + ": must be an object");
     for (const auto& [key, _] : p.items())
-      if (key != "reads" && key != "writes" && key != "lockstep") throw TopologyError(where + ": unknown key '" + key + "'");
+      if (key != "reads" && key != "writes" && key != "lockstep" && key != "observer") throw TopologyError(where + ": unknown key '" + key + "'");
     ParticipantTopology pt;
     pt.reads = topic_list(p.value("reads", json::array()), where + ".reads", t.topics);
     pt.writes = topic_list(p.value("writes", json::array()), where + ".writes", t.topics);
+    if (p.contains("observer")) {
+      if (!p["observer"].is_boolean()) throw TopologyError(where + ".observer: must be true or false");
+      pt.observer = p["observer"].get<bool>();
+    }
     if (p.contains("lockstep")) {
       const auto& l = p["lockstep"];
       if (!l.is_object()) throw TopologyError(where + ".lockstep: must be an object");

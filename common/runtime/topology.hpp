@@ -19,6 +19,8 @@ struct ParticipantTopology {
   std::set<std::string> writes;
   std::vector<std::string> lockstep_required;  // clock master only: peers every tick waits for
   std::vector<std::string> lockstep_optional;  // waited for while alive and synced
+  // Reads without answering anything (the recorder): no writer waits for it, no command is acked by it.
+  bool observer = false;
 };
 
 struct Topology {
@@ -26,7 +28,8 @@ struct Topology {
   std::map<std::string, ParticipantTopology> participants;
   // Throws TopologyError when `participant` has no entry.
   const ParticipantTopology& of(const std::string& participant) const;
-  // The services that read `topic` (every participant but the ground tools' entry, which may or may not run).
+  // The services that read `topic` and answer it: every participant but the ground tools' entry (which may or may
+  // not run) and the observers.
   std::set<std::string> services_reading(const std::string& topic) const;
 };
 

@@ -10,7 +10,8 @@
 #   2. eigenaxis +XVV -> -XVV in 93 min, starting now (t ~ 0, just after noon), in lockstep time;
 #   3. at the next orbit noon, a frozen-sun pitch from -XVV that raises an actual SSV alarm;
 #   4. the alarms acknowledged;
-#   5. a closing summary: propellant per maneuver and in total, alarms raised / cleared / acknowledged.
+#   5. a closing summary: propellant per maneuver and in total, alarms raised / cleared / acknowledged, and where
+#      the flight recording is (with the commands that re-screen the frozen-sun pitch from it).
 # A live monitor (`gnc-ground watch`) runs in the background throughout: acks, plans, alarms, service
 # liveliness, and attitude and thermal-status lines every 5 sim minutes. Exit code 0 when both maneuvers
 # completed and an actual alarm was raised and acknowledged.
@@ -107,6 +108,12 @@ sleep 1
 stop_watches
 step "5/5  summary"
 events summary "$EVENTS" "$M1" "$M2"
+if [ -n "${GNC_STATE_DIR:-}" ] && [ -f "$GNC_STATE_DIR/recording.db3" ]; then
+    note "flight recording (every sample of every topic, docs/recording.md): $GNC_STATE_DIR/recording.db3"
+    note "  re-screen the frozen-sun pitch offline:"
+    note "  $BIN/gnc-analyze export --recording $GNC_STATE_DIR/recording.db3 --maneuver $M2 --out $M2.csv"
+    note "  $BIN/gnc-analyze ssv --trajectory $M2.csv"
+fi
 python3 - "$EVENTS" "$M2" <<'EOF'
 import json, sys
 path, m2 = sys.argv[1:]

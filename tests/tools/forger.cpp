@@ -175,12 +175,18 @@ struct Options {
   double ack_wait_s = 2.0;
   double match_timeout_s = 20.0;  // how long to wait for the readers (and, commands, the ack writers) to match
   std::string topology_path;      // who reads what: every reading service must match before anything is forged
+  bool with_observers = false;    // the observers reading a topic (the recorder) must match too
 };
 
-// The services (not the ground tool, which a test may or may not run) that the topology says read `topic`.
+// The services (not the ground tool, which a test may or may not run) that the topology says read `topic`, and
+// with --with-observers the observers that read it.
 std::set<std::string> victims_of(const Options& o, std::string_view topic) {
   const auto topology = runtime::load_topology(o.topology_path.empty() ? runtime::default_topology_path() : o.topology_path);
-  return topology.services_reading(std::string(topic));
+  auto victims = topology.services_reading(std::string(topic));
+  if (o.with_observers)
+    for (const auto& [name, p] : topology.participants)
+      if (p.observer && p.reads.contains(std::string(topic))) victims.insert(name);
+  return victims;
 }
 
 // Waits until every victim has a reader matched to `writer`: a writer starts forging only when all of them match,
@@ -385,6 +391,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", o.rate_hz, "At most this many samples per second")->check(CLI::Range(1.0, 1e6));
   app.add_option("--match-timeout-s", o.match_timeout_s, "Wall seconds to wait for the services to match")
       ->check(CLI::Range(0.0, 120.0));
+  app.add_flag("--with-observers", o.with_observers, "Wait for the observers that read a topic (the recorder) too");
   app.add_option("--topology", o.topology_path, "Topology file (default: $GNC_TOPOLOGY or deploy/graph/topology.json)");
   app.add_option("--ack-wait-s", o.ack_wait_s, "commands: wall seconds to wait for acks after the last one")->check(CLI::Range(0.0, 60.0));
   gnc::runtime::add_security_options(app, o.security);

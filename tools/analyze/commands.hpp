@@ -15,5 +15,6 @@ void add_screen_hold_command(CLI::App& app, GlobalOptions& global);
 void add_plan_command(CLI::App& app, GlobalOptions& global);
 void add_beta_sweep_command(CLI::App& app, GlobalOptions& global);
 void add_montecarlo_command(CLI::App& app, GlobalOptions& global);
+void add_export_command(CLI::App& app, GlobalOptions& global);
 
 }  // namespace gnc::analyze

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_plan_command(app, global);
   add_beta_sweep_command(app, global);
   add_montecarlo_command(app, global);
+  add_export_command(app, global);
   add_rendezvous_command(app);
   // Subcommands accept --json too (after the subcommand name), so contracts like `ssv --trajectory F --json` work.
   for (CLI::App* sub : app.get_subcommands({})) sub->add_flag("--json", global.json, "Print one JSON object instead of tables");

@@ -45,3 +45,9 @@ add_test(NAME lockstep.pipeline_same_run
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lockstep.py pipeline_same_run
                  --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(lockstep.pipeline_same_run PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+# The flight recorder in the real graph (test_recorder.py): a 40-min frozen-sun flight recorded, exported and
+# re-screened offline against the live alarm; then a kill -9 of the recorder mid-run (~2 min wall).
+add_test(NAME recorder.record_export
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py record_export
+                 --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(recorder.record_export PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)

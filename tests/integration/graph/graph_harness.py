@@ -43,7 +43,7 @@ EVERY_S = 10.0            # sim seconds between the watch's attitude/status line
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
 ATTEMPTS = 3
 SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner")
-SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner")
+SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner", "recorder")
 LIFECYCLE = ("RECEIVED", "ACCEPTED", "PLANNING", "PLAN_READY", "EXECUTING", "COMPLETED")
 PR_SET_PDEATHSIG = 1
 
@@ -266,6 +266,11 @@ class Case:
             raise AssertionError("the launcher did not exit within 30 s of SIGTERM")
         check(rc == 0, f"the launcher exited with {rc} after SIGTERM, expected 0 (clean stop):\n"
               + "\n".join(self.launcher_output().splitlines()[-20:]))
+        # Every graph test flies with the recorder on; what it kept is in the test's log (its losses fail only
+        # test_recorder.py, which asserts on them).
+        recorded = [l.strip() for l in self.service_log("recorder").splitlines() if "stopped: recording" in l]
+        if recorded:
+            log(f"{self.name}: {recorded[-1]}")
         self.assert_nothing_left()
 
     def assert_nothing_left(self):

@@ -6,6 +6,7 @@
               say the owning service was not heard (exit 3), never "no alarms"
   usage       every tool's usage line names the tool, not the path it was started from
   options     --timeout-s is offered only where acks are waited for; --accept-ssv on maneuver
+  offline     gnc-analyze reads recordings without DDS (not linked to Fast DDS) and refuses a file that is not one
 
 Usage: test_ground_cli.py CASE --bin-dir DIR      Standard library only.
 """
@@ -13,11 +14,12 @@ import argparse
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 EMPTY_DOMAIN = 91  # no test starts services on it
 TOOLS = ("gnc-ground", "gnc-analyze", "gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor",
-         "gnc-attitude-planner", "gnc-rendezvous-planner", "gnc-test-forger")
+         "gnc-attitude-planner", "gnc-rendezvous-planner", "gnc-record", "gnc-test-forger")
 
 
 def run(argv, timeout=60):
@@ -88,7 +90,23 @@ def case_options(b):
     check("--accept-ssv" in out and "4 if actual SSV alarms" in out, "maneuver --help lacks --accept-ssv or exit code 4")
 
 
-CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options}
+def case_offline(b):
+    analyze = b("gnc-analyze")
+    rc, out, _ = run(["ldd", analyze])
+    check(rc == 0 and "libfastcdr" in out, f"ldd gnc-analyze: exit {rc}, no Fast CDR:\n{out}")
+    check("libfastrtps" not in out, f"gnc-analyze links Fast DDS (it must read recordings offline):\n{out}")
+    with tempfile.TemporaryDirectory() as tmp:
+        csv = os.path.join(tmp, "flown.csv")
+        with open(csv, "w") as f:
+            f.write("t_s,q_w\n0,1\n")
+        for path, why in ((csv, "not an iss-gnc recording (not an SQLite database)"), (os.path.join(tmp, "none.db3"), "cannot open")):
+            rc, _, err = run([analyze, "export", "--recording", path, "--list"])
+            print(f"export --recording {os.path.basename(path)}: exit {rc}: {err.strip()}")
+            check(rc == 2 and why in err, f"export of {path}: exit {rc}, {err!r}; expected 2 and {why!r}")
+        check(not os.path.exists(os.path.join(tmp, "none.db3")), "a refused export created the recording it was asked to read")
+
+
+CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options, "offline": case_offline}
 
 
 def main():

@@ -49,6 +49,7 @@ import json
 import os
 import re
 import signal
+import sqlite3
 import time
 import subprocess
 import sys
@@ -233,7 +234,8 @@ def case_insecure(c):
 def readers_of(repo, topic):
     with open(os.path.join(repo, "deploy", "graph", "topology.json")) as f:
         topo = json.load(f)
-    return sorted(name for name, p in topo["participants"].items() if topic in p["reads"] and name != "gnc-ground")
+    return sorted(name for name, p in topo["participants"].items()
+                  if topic in p["reads"] and name != "gnc-ground" and not p.get("observer", False))
 
 
 def refusals_by_topic(health):
@@ -264,7 +266,7 @@ def case_fuzz(c):
     gaps0 = sum("unanswered" in l for l in c.service_log("ephemeris").splitlines())
 
     t0 = time.monotonic()
-    p = subprocess.run([forger, "samples", *dom, "--count", str(count), "--rate-hz", "5000"], capture_output=True,
+    p = subprocess.run([forger, "samples", *dom, "--count", str(count), "--rate-hz", "5000", "--with-observers"], capture_output=True,
                        text=True, env=c.env, timeout=WATCHDOG_S)
     g.log(f"forged samples: exit {p.returncode} in {time.monotonic() - t0:.0f} s; {p.stderr.strip()[-300:]}")
     g.check(p.returncode == 0, f"the forger failed: {p.stderr[-500:]}")
@@ -324,6 +326,16 @@ def case_fuzz(c):
     rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)
     g.check(rc == 0, f"the operator's hold after the fuzz exited {rc}: {out}")
     c.stop_graph()
+
+    # The flight recorder judges nothing: it kept every forged sample, under the participant that sent it.
+    recording = os.path.join(c.log_dir, "state", "recording.db3")
+    db = sqlite3.connect(f"file:{recording}?mode=ro", uri=True)
+    forged = dict(db.execute("SELECT t.name, count(*) FROM messages m JOIN topics t ON t.id = m.topic_id JOIN writers w "
+                             "ON w.id = m.writer_id WHERE w.participant = 'test-forger' GROUP BY t.name").fetchall())
+    db.close()
+    for topic, n in written.items():
+        g.log(f"recording: {forged.get(topic, 0)} of {n} forged {topic} samples kept, attributed to test-forger")
+        g.check(forged.get(topic, 0) == n, f"the recording kept {forged.get(topic, 0)} of the {n} forged {topic} samples")
 
 
 FUZZ_COUNT = int(os.environ.get("GNC_FUZZ_COUNT", "10000"))

@@ -19,7 +19,8 @@ import tempfile
 import time
 
 DOMAIN = 99
-SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-rendezvous-planner")
+SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-rendezvous-planner",
+            "gnc-record")
 
 
 def check(cond, msg):
@@ -58,7 +59,10 @@ def case_docs(args):
 
 def start(binary, topology, tmp):
     env = dict(os.environ, GNC_TOPOLOGY=topology)
-    return subprocess.Popen([binary, "--domain", str(DOMAIN), "--state-dir", tmp], env=env, stdout=subprocess.PIPE,
+    os.makedirs(tmp, exist_ok=True)
+    # The recorder needs a file to record into; --append lets the broken-topology runs reuse it.
+    extra = ["--out", os.path.join(tmp, "recording.db3"), "--append"] if binary.endswith("gnc-record") else []
+    return subprocess.Popen([binary, "--domain", str(DOMAIN), "--state-dir", tmp, *extra], env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, start_new_session=True)
 
 
@@ -86,7 +90,10 @@ def case_code(args):
         for name in SERVICES:
             for direction in ("reads", "writes"):
                 entry = topo["participants"][name][direction]
-                removed = next(t for t in entry if t != "system/health")
+                removable = [t for t in entry if t != "system/health"]
+                if not removable:
+                    continue      # the recorder writes only its health, which the runtime itself creates
+                removed = removable[0]
                 broken = json.loads(json.dumps(topo))
                 broken["participants"][name][direction] = [t for t in entry if t != removed]
                 path = os.path.join(tmp, f"{name}-{direction}.json")

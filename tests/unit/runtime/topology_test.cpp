@@ -35,11 +35,41 @@ TEST(Topology, TheRepositoryFileNamesEveryServiceAndTheLockstepPeers) {
   EXPECT_THROW(t.of("gnc-intruder"), TopologyError);
 }
 
-TEST(Topology, ServicesReadingExcludeTheGroundTools) {
+TEST(Topology, ServicesReadingExcludeTheGroundToolsAndObservers) {
+  const auto path = write_file(R"({"topics": {"a/b": {}, "c/d": {}},
+    "participants": {"p": {"reads": ["a/b"]}, "q": {"reads": ["a/b", "c/d"]}, "gnc-ground": {"reads": ["a/b"]},
+                     "rec": {"reads": ["a/b", "c/d"], "observer": true}, "r": {"reads": ["c/d"], "observer": false}}})");
+  const auto t = load_topology(path);
+  EXPECT_TRUE(t.of("rec").observer);
+  EXPECT_FALSE(t.of("q").observer);
+  EXPECT_EQ(t.services_reading("a/b"), (std::set<std::string>{"p", "q"}));
+  EXPECT_EQ(t.services_reading("c/d"), (std::set<std::string>{"q", "r"}));
+  std::filesystem::remove(path);
+}
+
+TEST(Topology, ObserverMustBeABoolean) {
+  const auto path = write_file(R"({"topics": {}, "participants": {"rec": {"observer": "yes"}}})");
+  try {
+    load_topology(path);
+    FAIL() << "accepted a non-boolean observer";
+  } catch (const TopologyError& e) {
+    EXPECT_NE(std::string(e.what()).find("participants.rec.observer: must be true or false"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Topology, ServicesReadingOfTheRepositoryFileLeaveOutTheRecorder) {
+  const auto t = load_topology(default_topology_path());
+  ASSERT_TRUE(t.of("gnc-record").observer);
+  // The recorder reads every topic; no command waits for its ack.
+  EXPECT_EQ(t.of("gnc-record").reads, t.topics);
+  EXPECT_EQ(t.services_reading("ground/command"), (std::set<std::string>{"gnc-ephemeris", "gnc-thermal-monitor", "gnc-attitude-planner"}));
+}
+
+TEST(Topology, ServicesReadingSkipsUnreadTopics) {
   const auto path = write_file(R"({"topics": {"a/b": {}, "c/d": {}},
     "participants": {"p": {"reads": ["a/b"]}, "q": {"reads": ["a/b", "c/d"]}, "gnc-ground": {"reads": ["a/b"]}}})");
   const auto t = load_topology(path);
-  EXPECT_EQ(t.services_reading("a/b"), (std::set<std::string>{"p", "q"}));
   EXPECT_EQ(t.services_reading("c/d"), std::set<std::string>{"q"});
   EXPECT_TRUE(t.services_reading("e/f").empty());
   std::filesystem::remove(path);

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The flight recorder in the real graph (docs/recording.md): gnc-record, started by the launcher with the default
+graph, keeps every sample of every topic; a flown maneuver exported from the recording and re-screened offline
+(`gnc-analyze export`, then `gnc-analyze ssv`) gives the SSV metrics the thermal monitor computed live; a kill -9 of
+the recorder loses nothing it had committed, the restarted recorder appends to the same file without duplicates,
+and every sample it did not receive is counted (metadata, health) exactly as the file's own sequence holes say.
+
+The recording is read here with Python's sqlite3 (the schema of docs/recording.md), independently of the C++ reader.
+Usage: test_recorder.py CASE --bin-dir DIR --repo DIR      (case: record_export)
+"""
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+
+import graph_harness as g
+from graph_harness import check, log
+
+RECORDER_DOMAINS = {"record_export": 59}
+g.DOMAINS.update(RECORDER_DOMAINS)
+PER_TICK = ("ephemeris/state", "attitude/command", "attitude/state", "thermal/status")
+
+
+def recording_path(c):
+    return os.path.join(c.log_dir, "state", "recording.db3")
+
+
+def query(path, sql, *args):
+    db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    try:
+        return db.execute(sql, args).fetchall()
+    finally:
+        db.close()
+
+
+def counts_by_topic(path):
+    return dict(query(path, "SELECT t.name, count(*) FROM messages m JOIN topics t ON t.id = m.topic_id GROUP BY t.name"))
+
+
+def sequence_holes(path):
+    """Sequence numbers absent between each writer's first and last recorded sample (system/health, KEEP_LAST 1 by
+    design, left out), computed from the file alone."""
+    rows = query(path, "SELECT m.writer_id, max(m.writer_sequence) - min(m.writer_sequence) + 1 - count(*) FROM messages m "
+                       "JOIN topics t ON t.id = m.topic_id WHERE t.name != 'system/health' GROUP BY m.writer_id")
+    return sum(r[1] for r in rows)
+
+
+def analyze(c, *args):
+    res = subprocess.run([os.path.join(c.bin_dir, "gnc-analyze"), *args, "--json"], capture_output=True, text=True,
+                         timeout=120)
+    check(res.returncode == 0, f"gnc-analyze {' '.join(args)} exited {res.returncode}: {res.stderr}")
+    return json.loads(res.stdout)
+
+
+def final_alarm_value(w, cmd):
+    """The worst 20-min average of the maneuver's actual CRITICAL rate alarm, from its last state on the bus."""
+    events = [e for e in w.events("alarm") if e["maneuver_id"] == cmd and not e["predicted"] and e["kind"] == "rate"
+              and e["severity"] == "CRITICAL"]
+    check(events, f"no actual CRITICAL rate alarm of {cmd}")
+    return events[-1]
+
+
+def case_record_export(c):
+    """ypr:0,160,0 in 40 min from t = 5 s (just after orbit noon at beta = 0): the sun nearly stands still in the body,
+    so a CRITICAL rate alarm is raised; the recording of that flight, exported and screened offline, must give the
+    live alarm's minimum 20-min average and the live dwell."""
+    w = c.watch()
+    c.start_graph()
+    path = recording_path(c)
+    w.wait_sim_time(5.0, 60)
+    cmd = c.new_id("rec-fs")
+    rc, _ = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40",
+                          "--start", "now", "--accept-ssv", "--wait"], cmd, timeout_s=300)
+    check(rc == 4, f"the frozen-sun pitch exited {rc}, expected 4 (completed with actual SSV alarms)")
+    # A new command ends the maneuver's context (the planner holds its target under its id until then).
+    hold = c.new_id("rec-hold")
+    rc, _ = c.command(w, ["hold", "--attitude", "ypr:0,160,0", "--wait"], hold, timeout_s=120)
+    check(rc == 0, f"the hold after the maneuver exited {rc}, expected 0")
+    w.wait(f"the first thermal status of {hold}", lambda ev: next(
+        (e for e in ev if e.get("event") == "thermal" and e["maneuver_id"] == hold), None), 60)
+    alarm = final_alarm_value(w, cmd)
+    last_status = [e for e in w.events("thermal") if e["maneuver_id"] == cmd][-1]
+
+    # Offline: export what was flown under the maneuver's id and screen it.
+    csv = os.path.join(c.tmp, "flown.csv")
+    exported = analyze(c, "export", "--recording", path, "--maneuver", cmd, "--out", csv)
+    log(f"export: {exported}")
+    check(exported["missing_ticks"] == 0, f"the recording misses {exported['missing_ticks']} ticks of {cmd}")
+    screened = analyze(c, "ssv", "--trajectory", csv)
+    offline_min = screened["min_forward_avg_rate_deg_per_min"]
+    # Same samples, same arithmetic (the monitor and gnc-analyze share common/thermal): equal to rounding.
+    check(abs(offline_min - alarm["value"]) <= 1e-9 * alarm["value"],
+          f"offline minimum 20-min average {offline_min!r} vs the live alarm's {alarm['value']!r}")
+    # The watch's last status line of the maneuver is at most one --every-s grid step before its last tick; the dwell
+    # grows by at most the sim time between them.
+    slack_min = (exported["t_end_s"] - last_status["t_s"]) / 60.0
+    check(last_status["max_cone_dwell_min"] - 1e-9 <= screened["max_cone_dwell_min"]
+          <= last_status["max_cone_dwell_min"] + slack_min + 1e-9,
+          f"offline max dwell {screened['max_cone_dwell_min']} min vs live {last_status['max_cone_dwell_min']} min at "
+          f"t={last_status['t_s']} s (slack {slack_min:.3f} min)")
+    log(f"offline min 20-min average {offline_min!r} vs live alarm {alarm['value']!r}; dwell "
+        f"{screened['max_cone_dwell_min']:.3f} vs {last_status['max_cone_dwell_min']:.3f} min (t={last_status['t_s']} s)")
+
+    # Every tick of the per-tick streams was recorded while the recorder ran: no writer has a hole.
+    holes = sequence_holes(path)
+    check(holes == 0, f"{holes} samples missing from the recording before any fault")
+    before = counts_by_topic(path)
+    listed = analyze(c, "export", "--recording", path, "--list")
+    check(cmd in listed["maneuvers"] and hold in listed["maneuvers"], f"maneuvers listed: {listed['maneuvers']}")
+    writers = dict(query(path, "SELECT t.name, group_concat(DISTINCT w.participant) FROM messages m JOIN topics t ON "
+                               "t.id = m.topic_id JOIN writers w ON w.id = m.writer_id GROUP BY t.name"))
+    check(writers.get("ground/command") == "gnc-ground", f"ground/command writers: {writers.get('ground/command')}")
+    check(writers.get("attitude/state") == "gnc-actuator-sim", f"attitude/state writers: {writers.get('attitude/state')}")
+
+    # The bad day: kill -9 the recorder; the launcher restarts it with --append on the same file.
+    old = c.pids()["recorder"]
+    os.kill(old, signal.SIGKILL)
+    c.wait_for("the restarted recorder", lambda: (lambda p: p if p.get("recorder", old) != old else None)(c.pids()), 30)
+    c.wait_for("the restarted recorder appending", lambda: "appending to" in c.service_log("recorder"), 30)
+    second = c.new_id("rec-yaw")
+    rc, _ = c.command(w, ["maneuver", "--to", "ypr:10,160,0", "--algorithm", "eigenaxis", "--duration-min", "5",
+                          "--start", "now", "--wait"], second, timeout_s=200)
+    check(rc in (0, 4), f"the maneuver after the recorder's restart exited {rc}")
+    c.stop_graph()
+
+    after = counts_by_topic(path)
+    for topic in PER_TICK:
+        check(after[topic] > before[topic], f"{topic}: nothing recorded after the restart ({before[topic]} -> {after[topic]})")
+    again = analyze(c, "export", "--recording", path, "--maneuver", cmd, "--out", os.path.join(c.tmp, "again.csv"))
+    check(again["samples"] == exported["samples"] and again["missing_ticks"] == 0,
+          f"the first maneuver changed in the file after the recorder's kill: {exported} -> {again}")
+    dupes = query(path, "SELECT count(*) FROM (SELECT writer_id, writer_sequence FROM messages GROUP BY 1, 2 "
+                        "HAVING count(*) > 1)")[0][0]
+    check(dupes == 0, f"{dupes} samples recorded twice (a restarted recorder must skip what its writers resend)")
+    holes = sequence_holes(path)
+    meta = dict(query(path, "SELECT key, value FROM metadata"))
+    check(int(meta.get("samples_missed", "0")) == holes,
+          f"the recording says {meta.get('samples_missed', '0')} samples were missed, its sequence holes say {holes}")
+    summary = [l for l in c.service_log("recorder").splitlines() if "stopped: recording" in l]
+    check(summary and f"{holes} missed" in summary[-1], f"the recorder's last words do not count {holes} missed: {summary}")
+    log(f"after the kill -9: {holes} samples never received while the recorder was down, counted; no duplicates; "
+        f"recorded {sum(after.values())} samples in all ({after})")
+    c.assert_nothing_left()
+
+
+CASES = {"record_export": case_record_export}
+
+
+def main():
+    g.run_case(CASES, lambda case: 420, __doc__)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

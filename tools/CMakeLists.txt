@@ -1,1 +1,2 @@
 add_subdirectory(analyze)
+add_subdirectory(replay)

@@ -197,6 +197,59 @@ class Writer : private fdds::DataWriterListener {
   std::uint64_t written_ = 0, failed_ = 0;
 };
 
+// Whether every participant named in `names` has a reader matched to `writer`: secured, by the names of the
+// authenticated peers behind the matched readers (so a reader of another participant, e.g. the recorder, does not
+// stand in for one that has not matched yet); insecure, nobody is named and at least `insecure_count` must match.
+template <typename W>
+bool readers_matched(const Bus& bus, const W& writer, const std::set<std::string>& names, std::size_t insecure_count) {
+  if (const auto* peers = bus.peer_authentication()) {
+    std::set<std::string> matched;
+    for (const auto& prefix : writer.matched_reader_participants()) matched.insert(peers->name_of(prefix));
+    return std::includes(matched.begin(), matched.end(), names.begin(), names.end());
+  }
+  return static_cast<std::size_t>(writer.matched()) >= insecure_count;
+}
+
+// `services` and those of `observers` that are on the domain (secured: discovered and not refused; insecure: all of
+// them, since nobody can be told apart): the participants whose readers a volatile sample must wait for. An
+// observer that does not run (no recorder in this graph) costs no wait.
+inline std::set<std::string> readers_to_wait_for(const Bus& bus, std::set<std::string> services, const std::set<std::string>& observers) {
+  if (const auto* peers = bus.peer_authentication()) {
+    const auto present = peers->present();
+    for (const auto& o : observers)
+      if (present.contains(o)) services.insert(o);
+    return services;
+  }
+  services.insert(observers.begin(), observers.end());
+  return services;
+}
+
+// Waits until every one of `services`, and of `observers` on the domain (readers_to_wait_for, re-evaluated as peers
+// are discovered), has a reader matched to `writer`; or until the number of matched readers has not changed for
+// `stable_for` (a reader that does not come: a service is down); or at most `bound`. Returns whether all matched. For
+// a writer of volatile samples read by several participants, each matching on its own handshake: written too
+// early, a sample is lost for the reader that had not matched yet.
+template <typename W>
+bool wait_for_named_readers(const Bus& bus, const W& writer, const std::set<std::string>& services,
+                            const std::set<std::string>& observers, std::chrono::milliseconds stable_for,
+                            std::chrono::milliseconds bound) {
+  const auto all = [&] {
+    const auto wanted = readers_to_wait_for(bus, services, observers);
+    return readers_matched(bus, writer, wanted, wanted.size());
+  };
+  const auto start = std::chrono::steady_clock::now();
+  auto stable_since = start;
+  int matched = writer.matched();
+  while (!all() && std::chrono::steady_clock::now() - stable_since < stable_for && std::chrono::steady_clock::now() - start < bound) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (writer.matched() != matched) {
+      matched = writer.matched();
+      stable_since = std::chrono::steady_clock::now();
+    }
+  }
+  return all();
+}
+
 // An opaque 64-bit key of a writer (FNV-1a of the 16 bytes of its GUID, as a publication handle carries it): what
 // SampleInfo::publication_handle and a liveliness change's last_publication_handle both reduce to.
 inline std::uint64_t writer_key(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {

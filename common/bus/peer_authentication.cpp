@@ -65,4 +65,12 @@ std::size_t PeerAuthentication::refused() const {
   return refused_;
 }
 
+std::set<std::string> PeerAuthentication::present() const {
+  std::lock_guard lock(mutex_);
+  std::set<std::string> out;
+  for (const auto& [prefix, peer] : peers_)
+    if (peer.state != State::kRefused && !peer.name.empty()) out.insert(peer.name);
+  return out;
+}
+
 }  // namespace gnc::bus

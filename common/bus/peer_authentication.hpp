@@ -6,6 +6,7 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ class PeerAuthentication : public eprosima::fastdds::dds::DomainParticipantListe
   // The name a discovered peer announced ("" if unknown): who is behind a matched endpoint's GUID prefix.
   std::string name_of(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
   std::size_t refused() const;  // peers whose authentication failed (no or foreign credentials)
+  // The names of the discovered peers not refused (authenticated or still authenticating): who is on the domain.
+  std::set<std::string> present() const;
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;

@@ -78,7 +78,7 @@ void apply_security(const BusSecurity& security, eprosima::fastdds::dds::DomainP
   if (!fs::is_directory(id_dir))
     throw SecurityConfigError("identity '" + security.identity + "' not in the PKI " + pki.string() +
                               " (make it with deploy/security/make-pki.sh; identities are the topology's participants, "
-                              "ground-operator and viewer)");
+                              "ground-operator, viewer and replay)");
   auto& props = qos.properties().properties();
   const auto set = [&props](const std::string& name, const std::string& value) { props.emplace_back(name, value); };
   set("dds.sec.auth.plugin", "builtin.PKI-DH");

@@ -15,7 +15,7 @@ struct SecurityConfigError : std::runtime_error {
 };
 
 struct BusSecurity {
-  std::string identity;  // a certificate in the PKI: a service's name, ground-operator or viewer
+  std::string identity;  // a certificate in the PKI: a service's name, ground-operator, viewer or replay
   std::string pki_dir;   // empty: $GNC_PKI_DIR, else $XDG_STATE_HOME/iss-gnc/pki, else ~/.local/state/iss-gnc/pki
   bool insecure = false; // no authentication, no access control, no encryption: for interop experiments only
   // Transports: shared memory plus UDPv4 on loopback only, unless this names an interface address to open

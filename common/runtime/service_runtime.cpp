@@ -20,7 +20,9 @@ constexpr double kAuthenticationStallS = 10.0;
 
 ServiceRuntime::ServiceRuntime(bus::Bus& bus, std::string service, const ServiceOptions& options)
     : bus_(bus), service_(std::move(service)), log_(service_), events_(options.event_queue_capacity) {
-  topology_ = load_topology(options.topology_path).of(service_);
+  const auto whole = load_topology(options.topology_path);
+  topology_ = whole.of(service_);
+  for (const auto& topic : topology_.writes) observers_of_[topic] = whole.observers_reading(topic);
   declare(bus::kSystemHealth, false);
   health_ = std::make_unique<HealthReporter>(bus_, service_);
   if (bus_.insecure())

@@ -6,6 +6,7 @@
 // run loop. A service keeps only its handlers.
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -43,6 +44,11 @@ class ServiceRuntime {
   ServiceLog& log() { return log_; }
   HealthCounters& counters() { return counters_; }
   const ParticipantTopology& topology() const { return topology_; }
+  // The observers of the topology (the recorder) that read `topic`, one this service writes.
+  std::set<std::string> observers_of(const std::string& topic) const {
+    const auto it = observers_of_.find(topic);
+    return it == observers_of_.end() ? std::set<std::string>{} : it->second;
+  }
 
   // Input samples refused (sample checks, tick order, a handler that threw), by topic and reason.
   RefusalCounts& refusals() { return refusals_; }
@@ -212,6 +218,7 @@ class ServiceRuntime {
   bus::Bus& bus_;
   std::string service_;
   ParticipantTopology topology_;
+  std::map<std::string, std::set<std::string>> observers_of_;  // by topic this service writes
   std::set<std::string> created_reads_, created_writes_;
   ServiceLog log_;
   EventQueue events_;

@@ -47,6 +47,13 @@ std::set<std::string> Topology::services_reading(const std::string& topic) const
   return out;
 }
 
+std::set<std::string> Topology::observers_reading(const std::string& topic) const {
+  std::set<std::string> out;
+  for (const auto& [name, p] : participants)
+    if (p.observer && p.reads.contains(topic)) out.insert(name);
+  return out;
+}
+
 std::string default_topology_path() {
   if (const char* env = std::getenv("GNC_TOPOLOGY"); env && *env) return env;
   return GNC_DEFAULT_TOPOLOGY;
@@ -85,6 +92,17 @@ Topology load_topology(const std::string& path) {
       pt.lockstep_optional = name_list(l.value("optional", json::array()), where + ".lockstep.optional");
     }
     t.participants.emplace(name, std::move(pt));
+  }
+  if (doc.contains("replay")) {
+    const auto& r = doc["replay"];
+    const std::string where = path + ": replay.domains";
+    if (!r.is_object() || !r.contains("domains") || !r["domains"].is_object() || !r["domains"].value("min", json()).is_number_integer() ||
+        !r["domains"].value("max", json()).is_number_integer())
+      throw TopologyError(where + ": needs integers 'min' and 'max'");
+    t.replay_domain_min = r["domains"]["min"].get<int>();
+    t.replay_domain_max = r["domains"]["max"].get<int>();
+    if (t.replay_domain_min > t.replay_domain_max || t.replay_domain_min < 0 || t.replay_domain_max > 200)
+      throw TopologyError(where + ": min <= max within [0, 200] required");
   }
   for (const auto& [name, p] : t.participants)
     for (const auto* peers : {&p.lockstep_required, &p.lockstep_optional})

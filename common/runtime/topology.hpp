@@ -26,11 +26,16 @@ struct ParticipantTopology {
 struct Topology {
   std::set<std::string> topics;
   std::map<std::string, ParticipantTopology> participants;
+  // The domains a recording may be replayed on (key "replay"): the replay identity may write every topic there and
+  // nowhere else. Empty (min > max) when the file has no "replay" key.
+  int replay_domain_min = 1, replay_domain_max = 0;
   // Throws TopologyError when `participant` has no entry.
   const ParticipantTopology& of(const std::string& participant) const;
   // The services that read `topic` and answer it: every participant but the ground tools' entry (which may or may
   // not run) and the observers.
   std::set<std::string> services_reading(const std::string& topic) const;
+  // The observers that read `topic` (they may or may not run).
+  std::set<std::string> observers_reading(const std::string& topic) const;
 };
 
 std::string default_topology_path();  // $GNC_TOPOLOGY if set, else the repository's deploy/graph/topology.json

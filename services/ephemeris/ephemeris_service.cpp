@@ -1,5 +1,6 @@
 #include "ephemeris_service.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -139,6 +140,20 @@ void EphemerisService::tick_loop() {
   }
 }
 
+bool EphemerisService::start_readers_matched() const {
+  if (options_.wait_for_readers <= 0) return true;
+  if (state_writer_->matched() < options_.wait_for_readers) return false;
+  // Secured, the lockstep peers themselves must have matched: a reader of another participant (the recorder, which
+  // starts first) counted among the N would let tick 0 go out before a peer's reader matched, and a peer that joins
+  // that late misses ticks its reader never gets back (the history is 50 ticks, the clock runs ahead).
+  const auto& topology = rt_.topology();
+  std::set<std::string> names(topology.lockstep_required.begin(), topology.lockstep_required.end());
+  names.insert(topology.lockstep_optional.begin(), topology.lockstep_optional.end());
+  if (options_.wait_for_observers) names.merge(rt_.observers_of(std::string(bus::kEphemerisState.name)));
+  const auto count = std::max(static_cast<std::size_t>(options_.wait_for_readers), names.size());
+  return bus::readers_matched(rt_.bus(), *state_writer_, names, count);
+}
+
 int EphemerisService::run() {
   using clock = std::chrono::steady_clock;
   {
@@ -157,7 +172,7 @@ int EphemerisService::run() {
   loop.after_events = [&] {
     if (phase == Phase::kReaders) {
       const bool timeout = clock::now() > start_deadline;
-      if (state_writer_->matched() < options_.wait_for_readers && !timeout) return;
+      if (!start_readers_matched() && !timeout) return;
       if (timeout) rt_.log().warn("start timeout: ticking with " + std::to_string(state_writer_->matched()) + " readers");
       phase = Phase::kSettle;
       settle_until = clock::now() + std::chrono::milliseconds(500);

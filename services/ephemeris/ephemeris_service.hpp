@@ -27,8 +27,11 @@ struct EphemerisOptions {
   double time_scale = 0.0;         // 0 lockstep, 1 real time, S accelerated
   double rate_hz = 10.0;
   std::optional<double> beta_deg;  // synthetic geometry (orbit noon at t = 0) instead of the dated one
-  int wait_for_readers = 3;        // ephemeris/state subscribers to wait for before tick 0
+  int wait_for_readers = 3;        // ephemeris/state subscribers to wait for before tick 0 (secured: the lockstep peers among them)
   double start_timeout_s = 60.0;
+  // Also wait before tick 0 for the topology's observers that read ephemeris/state (the recorder), for a graph
+  // that runs them: a recorder whose reader matched after tick 0 would miss the start of the flight.
+  bool wait_for_observers = false;
   // A silent (alive) required peer is waited for this long, then the clock moves on; a LOST one is waited for until
   // it is back (its supervisor restarts it). Longer than a supervised restart of a stopped actuator (LOST reported
   // 2.9-3.1 s after the stop, restart at about 4 s, answering about 1 s later; the clock master itself may learn of
@@ -48,6 +51,8 @@ class EphemerisService {
   int run();
 
  private:
+  // Whether the ephemeris/state readers to wait for before tick 0 have matched (see run()).
+  bool start_readers_matched() const;
   void on_ground_command(const gnc::GroundCommand& command);
   void on_answer(const std::string& peer, std::uint64_t tick);
   void on_liveliness(const std::string& peer, const bus::LivelinessChange& change);

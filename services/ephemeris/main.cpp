@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   auto* rate = app.add_option("--rate-hz", options.rate_hz, "Control rate, Hz (default: configuration)")->check(CLI::Range(1.0, 100.0));
   auto* beta = app.add_option("--beta-deg", beta_deg, "Synthetic geometry at this beta, orbit noon at t = 0 (default: dated scenario)")
                    ->check(CLI::Range(-90.0, 90.0));
-  app.add_option("--wait-for", options.wait_for_readers, "ephemeris/state readers to wait for before tick 0")
+  app.add_option("--wait-for", options.wait_for_readers, "ephemeris/state readers to wait for before tick 0 (secured: the lockstep peers of the topology among them; 0: none)")
       ->check(CLI::Range(0, 64))->capture_default_str();
+  app.add_flag("--wait-for-observers", options.wait_for_observers,
+               "Also wait before tick 0 for the topology's observers that read ephemeris/state (the recorder)");
   app.add_option("--start-timeout-s", options.start_timeout_s, "Start ticking after this long even if readers are missing")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_option("--lockstep-timeout-s", options.lockstep_timeout_s, "Wall time a lockstep tick waits for a silent required peer")

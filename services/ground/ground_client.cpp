@@ -1,5 +1,7 @@
 #include "ground_client.hpp"
 
+#include <set>
+
 #include <unistd.h>
 
 #include <atomic>
@@ -62,15 +64,22 @@ GroundClient::GroundClient(bus::Bus& bus, Handlers handlers, bool commands) : bu
 
 namespace {
 
-// How many services read ground/command according to the topology (0 if it cannot be read: then only the
-// stability rule below applies).
-int service_command_readers() {
+// Who reads ground/command according to the topology: the services that answer commands, and the observers (the
+// recorder) that only read them. Empty if the topology cannot be read: then only the stability rule below applies.
+struct CommandReaders {
+  std::set<std::string> services, observers;
+};
+
+CommandReaders command_readers() {
+  CommandReaders out;
   try {
     const auto topology = runtime::load_topology(runtime::default_topology_path());
-    return static_cast<int>(topology.services_reading(std::string(bus::kGroundCommand.name)).size());
+    const std::string topic(bus::kGroundCommand.name);
+    out.services = topology.services_reading(topic);
+    out.observers = topology.observers_reading(topic);
   } catch (const std::exception&) {
-    return 0;
   }
+  return out;
 }
 
 }  // namespace
@@ -80,26 +89,19 @@ bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds ma
   if (!command_writer_->wait_for_readers(1, match_timeout)) return false;
   // Several services read ground/command (planner, ephemeris, thermal monitor) and each one matches only once it
   // has authenticated with this new participant, one handshake each, seconds apart on a loaded machine: a
-  // volatile command written before its service's reader matched is lost for it. So write once every service
-  // the topology names has matched; failing that (a service is down), once the count has been stable for a
-  // while; at the latest after the bound.
-  const int expected = service_command_readers();
-  const auto start = std::chrono::steady_clock::now();
-  auto stable_since = start;
-  int matched = command_writer_->matched();
-  const auto stable_for = std::chrono::milliseconds(expected > 0 ? 3000 : 750);
-  while ((expected == 0 || matched < expected) && std::chrono::steady_clock::now() - stable_since < stable_for &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(8)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (command_writer_->matched() != matched) {
-      matched = command_writer_->matched();
-      stable_since = std::chrono::steady_clock::now();
-    }
-  }
-  if (expected > 0 && matched < expected)
-    std::cerr << "gnc-ground: warning: sending with " << matched << " of the " << expected
-              << " ground/command readers of the topology matched (a service is down or not yet authenticated)"
-              << std::endl;
+  // volatile command written before its service's reader matched is lost for it -- and for the recorder, when it
+  // runs, which then has no record of it. So write once every one of them has matched (secured: by name, so the
+  // recorder's reader does not stand in for a service's); failing that (a service is down), once the count has
+  // been stable for a while; at the latest after the bound. Without the topology only the stability rule applies
+  // (a name no peer has).
+  const auto readers = command_readers();
+  const bool known = !readers.services.empty();
+  const auto services = known ? readers.services : std::set<std::string>{"(topology unreadable)"};
+  const bool all = bus::wait_for_named_readers(bus_, *command_writer_, services, readers.observers,
+                                               std::chrono::milliseconds(known ? 3000 : 750), std::chrono::seconds(8));
+  if (known && !all)
+    std::cerr << "gnc-ground: warning: sending with " << command_writer_->matched() << " ground/command readers matched, not "
+              << "every service of the topology among them (a service is down or not yet authenticated)" << std::endl;
   command.header(bus::make_header("gnc-ground", ++seq_, 0.0, 0));
   return command_writer_->write(command);
 }

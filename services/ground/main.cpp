@@ -18,6 +18,8 @@
 #include "runtime/service_options.hpp"
 #include "runtime/shutdown.hpp"
 #include "echo.hpp"
+#include "history.hpp"
+#include "topics.hpp"
 #include "format.hpp"
 #include "ground_client.hpp"
 #include "rendezvous_command.hpp"
@@ -390,6 +392,17 @@ int main(int argc, char** argv) {
   echo->add_option("topic", echo_options.topic, "Topic name, e.g. attitude/state")->required();
   echo->add_option("--count", echo_options.count, "Stop after N samples")->check(CLI::Range(0L, 1000000000L));
   echo->add_option("--duration-s", echo_options.duration_s, "Stop after this many wall seconds")->check(CLI::Range(0.0, 1e6));
+  ground::TopicsOptions topics_options;
+  auto* topics = app.add_subcommand("topics", "Every topic now: type, writers and their participants, samples per second");
+  add_common(topics);
+  topics->add_option("--listen-s", topics_options.listen_s, "Wall seconds to listen")->check(CLI::Range(0.5, 600.0))->capture_default_str();
+  ground::HistoryOptions history_options;
+  if (const char* state = std::getenv("GNC_STATE_DIR"); state && *state) history_options.recording = std::string(state) + "/recording.db3";
+  auto* history = app.add_subcommand("history", "Every ground command of a flight recording: who sent it, when, its whole ack lifecycle");
+  history->add_option("--recording", history_options.recording, "Recording written by gnc-record (default: $GNC_STATE_DIR/recording.db3)")
+      ->required(history_options.recording.empty());
+  history->add_option("--id", history_options.command_id, "Only this command");
+  history->add_flag("--json", c.json, "One JSON object per command");
   ground::RendezvousOptions rendezvous_options;
   auto* rendezvous = ground::add_rendezvous_subcommand(app, rendezvous_options);
   add_common(rendezvous);
@@ -404,9 +417,9 @@ int main(int argc, char** argv) {
     std::cerr << "gnc-ground: error: " << (unknown ? *unknown : std::string(e.what())) << " (see --help)\n";
     return 2;
   }
-  if (top_timeout->count() > 0 && (*watch || *plans || *alarms || *echo)) {
+  if (top_timeout->count() > 0 && (*watch || *plans || *alarms || *echo || *history || *topics)) {
     std::cerr << "gnc-ground: error: --timeout-s limits the wait for acks; " << app.get_subcommands().front()->get_name()
-              << " waits for none (watch and echo have --duration-s, plans and alarms --listen-s)\n";
+              << " waits for none (watch and echo have --duration-s, plans and alarms --listen-s; topics --listen-s, history reads a file)\n";
     return 2;
   }
   runtime::install_shutdown_handlers();
@@ -454,6 +467,17 @@ int main(int argc, char** argv) {
       return ground::echo_topic(echo_options);
     }
     if (*alarms) return run_listing(c, false, listen_s);
+    if (*topics) {
+      topics_options.domain = c.domain;
+      topics_options.profiles = c.profiles;
+      topics_options.security = security_as(c, "viewer");
+      topics_options.json = c.json;
+      return ground::list_topics(topics_options);
+    }
+    if (*history) {
+      history_options.json = c.json;
+      return ground::print_history(history_options);
+    }
     if (*rendezvous) {
       rendezvous_options.domain = c.domain;
       rendezvous_options.profiles = c.profiles;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -16,6 +17,7 @@
 #include "bus/bus.hpp"
 #include "bus/convert.hpp"
 #include "runtime/shutdown.hpp"
+#include "runtime/topology.hpp"
 #include "bus/topics.hpp"
 #include "format.hpp"
 #include "ground_client.hpp"
@@ -158,6 +160,17 @@ int run_rendezvous(const RendezvousOptions& o) {
     std::cerr << "gnc-ground: timeout: no gnc-rendezvous-planner on domain " << o.domain << '\n';
     return 3;
   }
+  // The request is volatile: written before the planner's reader matched, it is lost for the planner even if
+  // another reader (the recorder) had matched. Wait for the planner itself (secured: by name), bounded.
+  std::set<std::string> planners{"gnc-rendezvous-planner"}, observers;
+  try {
+    const auto topology = runtime::load_topology(runtime::default_topology_path());
+    planners = topology.services_reading(std::string(bus::kRendezvousRequest.name));
+    observers = topology.observers_reading(std::string(bus::kRendezvousRequest.name));
+  } catch (const std::exception&) {
+  }
+  bus::wait_for_named_readers(bus, writer, planners, observers, std::chrono::milliseconds(3000),
+                              std::min(left(), std::chrono::milliseconds(8000)));
   // The planner's strategy writer matches our reader at about the same time (discovery is not instant).
   reader.wait_for_writers(1, std::min(left(), std::chrono::milliseconds(2000)));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));

@@ -37,6 +37,7 @@ FlightRecorder::FlightRecorder(runtime::ServiceRuntime& rt, RecorderOptions opti
   const auto count_of = [&](const char* key) { return meta.count(key) ? std::stoull(meta.at(key)) : 0ULL; };
   missed_ = committed_missed_ = count_of("samples_missed");
   unstored_ = committed_unstored_ = count_of("samples_unstored");
+  before_start_ = committed_before_start_ = count_of("samples_before_start");
   file_.set_metadata("recorder", "gnc-record");
   file_.set_metadata("domain_id", std::to_string(rt_.bus().domain_id()));
   file_.set_metadata("secured", rt_.bus().insecure() ? "false" : "true");
@@ -89,6 +90,9 @@ std::string FlightRecorder::participant_of(const eprosima::fastrtps::rtps::GuidP
 bool FlightRecorder::advance_sequence(const std::string& guid, std::uint64_t seq, bool count_gaps, const std::string& topic,
                                       const std::string& participant) {
   auto& last = last_sequence_[guid];
+  // A writer first heard at sequence s wrote s - 1 samples before this recording heard it: not lost by the recorder
+  // (it may have joined a running graph) but not in the file either, so counted apart.
+  if (count_gaps && last == 0 && seq > 1) before_start_ += seq - 1;
   if (last != 0 && seq <= last) {
     ++resent_skipped_;  // already recorded (a transient-local history resent after the recorder's restart)
     return false;
@@ -124,6 +128,10 @@ void FlightRecorder::commit() {
     file_.set_metadata("samples_missed", std::to_string(missed_));
     committed_missed_ = missed_;
   }
+  if (before_start_ != committed_before_start_) {
+    file_.set_metadata("samples_before_start", std::to_string(before_start_));
+    committed_before_start_ = before_start_;
+  }
   if (unstored_ != committed_unstored_) {
     file_.set_metadata("samples_unstored", std::to_string(unstored_));
     committed_unstored_ = unstored_;
@@ -138,7 +146,7 @@ std::string FlightRecorder::detail() const {
   std::snprintf(rate, sizeof rate, "%.0f", wall_s > 0 ? static_cast<double>(recorded_) / wall_s : 0.0);
   return "recording " + options_.out_path + ": " + std::to_string(recorded_) + " samples (" + rate + "/s), " +
          std::to_string(missed_) + " missed, " + std::to_string(unstored_) + " not stored, " + std::to_string(resent_skipped_) +
-         " resent skipped";
+         " resent skipped, " + std::to_string(before_start_) + " written before the writer was first heard";
 }
 
 int FlightRecorder::run() {

@@ -52,7 +52,7 @@ class FlightRecorder {
   std::vector<std::shared_ptr<void>> readers_;
   std::map<std::string, std::uint64_t> last_sequence_;  // by writer GUID
   std::uint64_t recorded_ = 0, missed_ = 0, resent_skipped_ = 0, gap_reports_ = 0;
-  std::uint64_t committed_missed_ = 0, unstored_ = 0, committed_unstored_ = 0;
+  std::uint64_t committed_missed_ = 0, unstored_ = 0, committed_unstored_ = 0, before_start_ = 0, committed_before_start_ = 0;
   std::chrono::steady_clock::time_point last_commit_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };

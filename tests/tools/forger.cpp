@@ -183,9 +183,7 @@ struct Options {
 std::set<std::string> victims_of(const Options& o, std::string_view topic) {
   const auto topology = runtime::load_topology(o.topology_path.empty() ? runtime::default_topology_path() : o.topology_path);
   auto victims = topology.services_reading(std::string(topic));
-  if (o.with_observers)
-    for (const auto& [name, p] : topology.participants)
-      if (p.observer && p.reads.contains(std::string(topic))) victims.insert(name);
+  if (o.with_observers) victims.merge(topology.observers_reading(std::string(topic)));
   return victims;
 }
 

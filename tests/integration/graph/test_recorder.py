@@ -3,7 +3,8 @@
 graph, keeps every sample of every topic; a flown maneuver exported from the recording and re-screened offline
 (`gnc-analyze export`, then `gnc-analyze ssv`) gives the SSV metrics the thermal monitor computed live; a kill -9 of
 the recorder loses nothing it had committed, the restarted recorder appends to the same file without duplicates,
-and every sample it did not receive is counted (metadata, health) exactly as the file's own sequence holes say.
+and every sample it did not receive is counted (metadata, health) exactly as the file's own sequence holes say;
+gnc-replay puts a span of the recording back on a replay domain, where a viewer sees the recorded alarm.
 
 The recording is read here with Python's sqlite3 (the schema of docs/recording.md), independently of the C++ reader.
 Usage: test_recorder.py CASE --bin-dir DIR --repo DIR      (case: record_export)
@@ -14,11 +15,13 @@ import signal
 import sqlite3
 import subprocess
 import sys
+import time
 
 import graph_harness as g
 from graph_harness import check, log
 
 RECORDER_DOMAINS = {"record_export": 59}
+REPLAY_DOMAIN = 190       # a replay domain of the topology, used by this test only
 g.DOMAINS.update(RECORDER_DOMAINS)
 PER_TICK = ("ephemeris/state", "attitude/command", "attitude/state", "thermal/status")
 
@@ -106,6 +109,13 @@ def case_record_export(c):
     # Every tick of the per-tick streams was recorded while the recorder ran: no writer has a hole.
     holes = sequence_holes(path)
     check(holes == 0, f"{holes} samples missing from the recording before any fault")
+    # The clock waited for the recorder (--wait-for-observers): every writer was heard from its first sample on.
+    starts = query(path, "SELECT t.name, min(m.writer_sequence) FROM messages m JOIN topics t ON t.id = m.topic_id "
+                         "WHERE t.name != 'system/health' GROUP BY m.writer_id")
+    check(all(first == 1 for _, first in starts), f"writers first heard after their first sample: {starts}")
+    first_ticks = dict(query(path, "SELECT t.name, min(m.tick) FROM messages m JOIN topics t ON t.id = m.topic_id "
+                                   "GROUP BY t.name"))
+    check(first_ticks["ephemeris/state"] == 0, f"the recording starts at ephemeris tick {first_ticks['ephemeris/state']}")
     before = counts_by_topic(path)
     listed = analyze(c, "export", "--recording", path, "--list")
     check(cmd in listed["maneuvers"] and hold in listed["maneuvers"], f"maneuvers listed: {listed['maneuvers']}")
@@ -113,6 +123,8 @@ def case_record_export(c):
                                "t.id = m.topic_id JOIN writers w ON w.id = m.writer_id GROUP BY t.name"))
     check(writers.get("ground/command") == "gnc-ground", f"ground/command writers: {writers.get('ground/command')}")
     check(writers.get("attitude/state") == "gnc-actuator-sim", f"attitude/state writers: {writers.get('attitude/state')}")
+
+    check_topics(c)
 
     # The bad day: kill -9 the recorder; the launcher restarts it with --append on the same file.
     old = c.pids()["recorder"]
@@ -142,7 +154,79 @@ def case_record_export(c):
     check(summary and f"{holes} missed" in summary[-1], f"the recorder's last words do not count {holes} missed: {summary}")
     log(f"after the kill -9: {holes} samples never received while the recorder was down, counted; no duplicates; "
         f"recorded {sum(after.values())} samples in all ({after})")
+    check_history(c, path, w, [cmd, hold, second])
+    check_replay(c, path, alarm)
     c.assert_nothing_left()
+
+
+def check_topics(c):
+    """`gnc-ground topics` on the live graph: each per-tick stream has its one owner writing at the lockstep rate."""
+    res = subprocess.run([c.ground_exe, "--domain", str(c.domain), "--json", "topics", "--listen-s", "3"], capture_output=True,
+                         text=True, env=c.env, timeout=60)
+    check(res.returncode == 0, f"gnc-ground topics exited {res.returncode}: {res.stderr[-300:]}")
+    listed = {t["topic"]: t for t in json.loads(res.stdout.strip().splitlines()[-1])["topics"]}
+    owners = {"ephemeris/state": "gnc-ephemeris", "attitude/state": "gnc-actuator-sim",
+              "attitude/command": "gnc-attitude-planner", "thermal/status": "gnc-thermal-monitor"}
+    for topic, owner in owners.items():
+        t = listed[topic]
+        check(t["writers"] == [owner] and t["samples_per_s"] > 10, f"topics: {topic} {t}")
+    health = listed["system/health"]
+    check({"gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-record"} <= set(health["writers"]),
+          f"topics: system/health writers {health['writers']}")
+    rates = {k: round(v["samples_per_s"]) for k, v in listed.items()}
+    log(f"gnc-ground topics: {rates}")
+
+
+def check_history(c, path, w, ids):
+    """`gnc-ground history` from the recording gives each command's sender and the same ack lifecycle the live watch
+    saw, service by service and state by state."""
+    res = subprocess.run([c.ground_exe, "history", "--recording", path, "--json"], capture_output=True, text=True, timeout=120)
+    check(res.returncode == 0, f"gnc-ground history exited {res.returncode}: {res.stderr[-300:]}")
+    history = {h["command_id"]: h for h in (json.loads(l) for l in res.stdout.splitlines() if l.startswith("{"))}
+    for cmd_id in ids:
+        h = history.get(cmd_id)
+        check(h and h["sends"] >= 1 and h["sender"] == "gnc-ground", f"history of {cmd_id}: {h}")
+        recorded = [(a["service"], a["state"]) for a in h["acks"]]
+        live = [(a["service"], a["state"]) for a in w.acks(cmd_id)]
+        check(recorded == live, f"{cmd_id}: recorded lifecycle {recorded} != the live watch's {live}")
+        check(recorded and recorded[-1][1] == "COMPLETED", f"{cmd_id}: recorded lifecycle {recorded}")
+    log(f"history: {len(history)} commands; {ids[0]}: {[a['state'] for a in history[ids[0]]['acks']]}")
+
+
+def check_replay(c, path, alarm):
+    """gnc-replay puts two minutes of sim time around the CRITICAL alarm back on a replay domain at 40x: a viewer's
+    watch there sees the same alarm (id, value) and the thermal status of those minutes; the replay cannot be
+    faster than its sim span over the speed."""
+    speed, t0, t1 = 40.0, alarm["raised_t_s"] - 60.0, alarm["raised_t_s"] + 60.0
+    watch_out = os.path.join(c.tmp, "replay-watch.out")
+    with open(watch_out, "wb") as out:
+        watch = subprocess.Popen([c.ground_exe, "--domain", str(REPLAY_DOMAIN), "--json", "watch", "--duration-s", "60"],
+                                 stdout=out, stderr=subprocess.STDOUT, env=c.env, start_new_session=True,
+                                 preexec_fn=g.die_with_parent)
+    c.children.append(watch)
+    res = subprocess.run([os.path.join(c.bin_dir, "gnc-replay"), path, "--domain", str(REPLAY_DOMAIN), "--speed", str(speed),
+                          "--from-sim-s", str(t0), "--to-sim-s", str(t1), "--json"], capture_output=True, text=True,
+                         env=c.env, timeout=120)
+    check(res.returncode == 0, f"gnc-replay exited {res.returncode}: {res.stderr[-400:]}")
+    summary = json.loads(res.stdout.strip().splitlines()[-1])
+    log(f"replay: {summary}")
+    span = summary["sim_end_s"] - summary["sim_start_s"]
+    check(span >= 119.0, f"the replay covered {span} s of sim time, asked for 120 s")
+    check(summary["wall_s"] >= 0.95 * span / speed, f"replayed {span} s of sim in {summary['wall_s']} s wall at {speed}x")
+    check(all(summary["published"].get(t, 0) >= 1150 for t in PER_TICK), f"per-tick samples replayed: {summary['published']}")
+    time.sleep(2.0)
+    g.kill_group(watch.pid, signal.SIGTERM)
+    watch.wait(10)
+    events = [json.loads(line) for line in g.read_text(watch_out).splitlines() if line.startswith("{")]
+    replayed = [e for e in events if e.get("event") == "alarm" and e["alarm_id"] == alarm["alarm_id"]]
+    check(replayed, f"the viewer on the replay domain did not see alarm {alarm['alarm_id']}")
+    raised = [e for e in replayed if e["state"] == "RAISED"]
+    check(raised and raised[0]["raised_t_s"] == alarm["raised_t_s"], f"replayed alarm states {replayed[:3]}")
+    thermal = [e for e in events if e.get("event") == "thermal"]
+    check(thermal and min(e["t_s"] for e in thermal) >= t0 - 1e-6 and max(e["t_s"] for e in thermal) <= t1 + 1e-6,
+          f"replayed thermal status outside [{t0}, {t1}]: {[e['t_s'] for e in thermal][:5]}")
+    log(f"replay watch: alarm {alarm['alarm_id']} {[e['state'] for e in replayed]}, {len(thermal)} thermal lines "
+        f"t={thermal[0]['t_s']}..{thermal[-1]['t_s']} s")
 
 
 CASES = {"record_export": case_record_export}

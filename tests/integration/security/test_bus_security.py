@@ -15,6 +15,8 @@ The graph runs secured (the launcher's default) holding +XVV in lockstep. Then, 
   subject names): the same -- authentication fails;
 - the `viewer` identity: may read (receives attitude/state) but its ground/command writer is refused by the access
   control plugin, so it cannot command;
+- the `replay` identity (gnc-replay's, which writes every topic on the replay domains): gnc-replay refuses a flight
+  domain, and forced onto one anyway its writers match no reader (every service refuses its grant there);
 - the vehicle is unaffected throughout (tracking error within 0.5 deg, the hold command of the operator still
   COMPLETES afterwards, and no command of a rogue ever appears in the acks).
 
@@ -164,6 +166,28 @@ def case_outsiders(c):
     g.check(rc == 2 and "cannot create writer for ground/command" in out, "the viewer could create a command writer")
     rc, out = run(c, [ground, *dom, "--identity", "viewer", "--json", "echo", "attitude/state", "--count", "5"])
     g.check(rc == 0 and samples(out) == 5, f"the viewer could not read attitude/state (exit {rc}, {samples(out)} samples)")
+
+    # the replay identity (gnc-replay's) may write every topic, but only on the replay domains. gnc-replay refuses a
+    # flight domain itself; made to try anyway (a topology copy whose replay range covers this domain: the signed
+    # permissions still say 180-200), its participant and writers are created -- Fast DDS 2.9.1's local checks
+    # ignore the domain -- but every service checks the remote grant's domains and refuses it: no reader matches.
+    replay = os.path.join(c.bin_dir, "gnc-replay")
+    recording = os.path.join(c.log_dir, "state", "recording.db3")
+    rc, out = run(c, [replay, recording, *dom])
+    g.check(rc == 2 and "not a replay domain" in out, f"gnc-replay accepted the flight domain: exit {rc}: {out[-240:]}")
+    with open(os.path.join(c.repo, "deploy", "graph", "topology.json")) as f:
+        topo = json.load(f)
+    topo["replay"]["domains"] = {"min": 0, "max": 200}
+    forced = os.path.join(c.tmp, "topology-replay-everywhere.json")
+    with open(forced, "w") as f:
+        json.dump(topo, f)
+    p = subprocess.run([replay, recording, *dom, "--topics", "attitude/command", "--to-sim-s", "5", "--speed", "1000",
+                        "--wait-readers-s", "8", "--json"], capture_output=True, text=True, timeout=120,
+                       env=dict(c.env, GNC_TOPOLOGY=forced))
+    g.log(f"replay identity forced onto the flight domain: exit {p.returncode}: {p.stdout.strip()[-200:]} "
+          f"{p.stderr.strip()[-160:]}")
+    g.check(p.returncode == 0 and "no reader on domain" in p.stderr,
+            "a reader of the flight domain matched the replay identity's writer")
 
     # the operator still commands, nothing of the outsiders reached a service, the vehicle never moved
     rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)

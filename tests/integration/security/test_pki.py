@@ -68,6 +68,7 @@ def expected_identities(topo):
     g = topo["participants"]["gnc-ground"]
     ids["ground-operator"] = (set(g.get("reads", [])), set(g.get("writes", [])))
     ids["viewer"] = (set(topo["topics"]), set())
+    ids["replay"] = (set(), set(topo["topics"]))   # writes everything, but only on the replay domains (below)
     return ids
 
 
@@ -96,6 +97,7 @@ def parse_permissions(text):
         "publish": pub,
         "subscribe": sub,
         "tags": [c.tag for c in g],
+        "domains": [(int(r.findtext("min")), int(r.findtext("max"))) for r in g.findall("./allow_rule/domains/id_range")],
     }
 
 
@@ -144,9 +146,16 @@ def check_pki(pki, topo, label):
         check(perm["publish"] == writes, f"{label}: {name} publishes exactly {sorted(writes)}")
         check(perm["subscribe"] == reads, f"{label}: {name} subscribes exactly {sorted(reads)}")
         check(not any(c in t for t in perm["publish"] | perm["subscribe"] for c in "*?[]"), f"{label}: {name} no wildcards")
+        replay = topo["replay"]["domains"]
+        expected_domains = [(replay["min"], replay["max"])] if name == "replay" else [(0, 232)]
+        check(perm["domains"] == expected_domains, f"{label}: {name} domains {perm['domains']}, expected {expected_domains}")
     # who may publish what
+    # The replay identity writes every topic but cannot join a flight domain (the default 7, the tests' below 180).
+    check(topo["replay"]["domains"]["min"] > 150, f"{label}: the replay domains {topo['replay']['domains']} overlap flight domains")
     pubs = {}
     for name in ids:
+        if name == "replay":
+            continue
         with open(f"{pki}/{name}/permissions.xml", encoding="utf-8") as f:
             for t in parse_permissions(f.read())["publish"]:
                 pubs.setdefault(t, set()).add(name)
@@ -219,7 +228,7 @@ def main():
         make()
         diff = changed(before, snapshot(pki))
         expect = {"governance.xml", "governance.p7s"}
-        for n in ("gnc-ephemeris", "gnc-actuator-sim", "viewer"):
+        for n in ("gnc-ephemeris", "gnc-actuator-sim", "viewer", "replay"):  # viewer and replay cover every topic
             expect |= {f"{n}/permissions.xml", f"{n}/permissions.p7s", n}  # the directory's mtime: files replaced
         expect.add(".")
         check(set(diff) == expect, f"topology change: exactly the affected documents re-signed ({sorted(set(diff) ^ expect)} differ)")

@@ -44,6 +44,8 @@ TEST(Topology, ServicesReadingExcludeTheGroundToolsAndObservers) {
   EXPECT_FALSE(t.of("q").observer);
   EXPECT_EQ(t.services_reading("a/b"), (std::set<std::string>{"p", "q"}));
   EXPECT_EQ(t.services_reading("c/d"), (std::set<std::string>{"q", "r"}));
+  EXPECT_EQ(t.observers_reading("c/d"), std::set<std::string>{"rec"});
+  EXPECT_TRUE(t.observers_reading("e/f").empty());
   std::filesystem::remove(path);
 }
 
@@ -64,6 +66,25 @@ TEST(Topology, ServicesReadingOfTheRepositoryFileLeaveOutTheRecorder) {
   // The recorder reads every topic; no command waits for its ack.
   EXPECT_EQ(t.of("gnc-record").reads, t.topics);
   EXPECT_EQ(t.services_reading("ground/command"), (std::set<std::string>{"gnc-ephemeris", "gnc-thermal-monitor", "gnc-attitude-planner"}));
+}
+
+TEST(Topology, ReplayDomainsAreDisjointFromTheFlightDomains) {
+  const auto t = load_topology(default_topology_path());
+  // The default flight domain (7) and every test domain (< 160) are outside; the bus accepts ids up to 200.
+  EXPECT_GT(t.replay_domain_min, 160);
+  EXPECT_LE(t.replay_domain_max, 200);
+  EXPECT_LE(t.replay_domain_min, t.replay_domain_max);
+  for (const char* bad : {R"({"topics": {}, "participants": {}, "replay": {"domains": {"min": 190}}})",
+                          R"({"topics": {}, "participants": {}, "replay": {"domains": {"min": 190, "max": 180}}})",
+                          R"({"topics": {}, "participants": {}, "replay": {"domains": {"min": 190, "max": 250}}})"}) {
+    const auto path = write_file(bad);
+    EXPECT_THROW(load_topology(path), TopologyError) << bad;
+    std::filesystem::remove(path);
+  }
+  const auto none = write_file(R"({"topics": {}, "participants": {}})");
+  const auto t2 = load_topology(none);
+  EXPECT_GT(t2.replay_domain_min, t2.replay_domain_max);  // no replay domain at all
+  std::filesystem::remove(none);
 }
 
 TEST(Topology, ServicesReadingSkipsUnreadTopics) {

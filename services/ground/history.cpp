@@ -1,0 +1,115 @@
+#include "history.hpp"
+
+#include <iostream>
+#include <map>
+
+#include "bus/topics.hpp"
+#include "format.hpp"
+#include "gnc_ground.h"
+#include "recording/cdr_decode.hpp"
+
+namespace gnc::ground {
+namespace {
+
+const char* kind_name(gnc::GroundCommandKind k) {
+  switch (k) {
+    case gnc::GROUND_MANEUVER: return "MANEUVER";
+    case gnc::GROUND_HOLD: return "HOLD";
+    case gnc::GROUND_ABORT: return "ABORT";
+    case gnc::GROUND_ACK_ALARM: return "ACK_ALARM";
+    case gnc::GROUND_SET_TIME_SCALE: return "SET_TIME_SCALE";
+  }
+  return "UNKNOWN";
+}
+
+std::string iso_utc(std::int64_t ns) {
+  const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+nlohmann::json as_json(const CommandHistory& h) {
+  return {{"command_id", h.command_id}, {"kind", h.kind}, {"sender", h.sender}, {"sent_t_s", h.sent_t_s},
+          {"sent_utc", h.sends ? iso_utc(h.sent_receive_time_ns) : ""}, {"sends", h.sends}, {"command", h.command},
+          {"acks", h.acks}};
+}
+
+void print_text(const CommandHistory& h) {
+  if (h.sends == 0) {
+    std::cout << "[t=       ?   ] " << h.command_id << "  (command not recorded: sent before the recorder ran)\n";
+  } else {
+    std::cout << stamp(h.sent_t_s) << " " << h.command_id << "  " << h.kind << "  from " << (h.sender.empty() ? "?" : h.sender)
+              << " at " << iso_utc(h.sent_receive_time_ns) << (h.sends > 1 ? "  (sent " + std::to_string(h.sends) + " times)" : "")
+              << "\n";
+  }
+  for (const auto& a : h.acks) {
+    std::cout << "    " << stamp(a["t_s"].get<double>()) << " " << a["state"].get<std::string>() << "  (" << a["service"].get<std::string>()
+              << ")";
+    if (!a["reason"].get<std::string>().empty()) std::cout << ": " << a["reason"].get<std::string>();
+    std::cout << "\n";
+  }
+}
+
+}  // namespace
+
+std::vector<CommandHistory> command_history(recording::Reader& rec) {
+  std::vector<CommandHistory> out;
+  std::map<std::string, std::size_t> index;
+  const auto entry = [&](const std::string& id) -> CommandHistory& {
+    const auto [it, inserted] = index.try_emplace(id, out.size());
+    if (inserted) {
+      out.emplace_back();
+      out.back().command_id = id;
+    }
+    return out[it->second];
+  };
+  // Commands and acks in the order the recorder received them, so a lifecycle reads top to bottom.
+  rec.for_each("", [&](const recording::Message& m) {
+    if (m.topic == bus::kGroundCommand.name) {
+      const auto c = recording::decode_cdr<gnc::GroundCommand>(m.data);
+      auto& h = entry(text(c.command_id()));
+      if (h.sends++ == 0) {
+        h.kind = kind_name(c.kind());
+        h.sender = m.writer_participant;
+        h.sent_t_s = c.header().stamp().t_s();
+        h.sent_receive_time_ns = m.receive_time_ns;
+        h.command = to_json(c);
+        h.command.erase("event");
+      }
+    } else if (m.topic == bus::kGroundAck.name) {
+      const auto a = recording::decode_cdr<gnc::CommandAck>(m.data);
+      entry(text(a.command_id())).acks.push_back({{"t_s", a.header().stamp().t_s()}, {"service", text(a.header().source())},
+                                                 {"state", ack_state_name(a.state())}, {"reason", text(a.reason())}});
+    }
+  });
+  return out;
+}
+
+int print_history(const HistoryOptions& o) {
+  std::vector<CommandHistory> all;
+  try {
+    recording::Reader rec(o.recording);
+    all = command_history(rec);
+  } catch (const recording::RecordingError& e) {
+    std::cerr << "gnc-ground: error: " << e.what() << '\n';
+    return 2;
+  }
+  std::size_t shown = 0;
+  for (const auto& h : all) {
+    if (!o.command_id.empty() && h.command_id != o.command_id) continue;
+    ++shown;
+    if (o.json) std::cout << as_json(h).dump() << '\n';
+    else print_text(h);
+  }
+  if (!o.command_id.empty() && shown == 0) {
+    std::cerr << "gnc-ground: error: no command '" << o.command_id << "' in " << o.recording << " (" << all.size() << " commands recorded)\n";
+    return 2;
+  }
+  if (!o.json && shown == 0) std::cout << "no ground command in " << o.recording << "\n";
+  return 0;
+}
+
+}  // namespace gnc::ground

@@ -109,13 +109,18 @@ def case_record_export(c):
     # Every tick of the per-tick streams was recorded while the recorder ran: no writer has a hole.
     holes = sequence_holes(path)
     check(holes == 0, f"{holes} samples missing from the recording before any fault")
-    # The clock waited for the recorder (--wait-for-observers): every writer was heard from its first sample on.
+    # The clock waited for the recorder's reader (--wait-for-observers): ephemeris/state is recorded from tick 0. The
+    # other streams' writers match the recorder on their own handshakes and may be heard a few hundred ticks later:
+    # what they wrote before is not a loss, but it must be counted (samples_before_start), exactly.
     starts = query(path, "SELECT t.name, min(m.writer_sequence) FROM messages m JOIN topics t ON t.id = m.topic_id "
                          "WHERE t.name != 'system/health' GROUP BY m.writer_id")
-    check(all(first == 1 for _, first in starts), f"writers first heard after their first sample: {starts}")
-    first_ticks = dict(query(path, "SELECT t.name, min(m.tick) FROM messages m JOIN topics t ON t.id = m.topic_id "
-                                   "GROUP BY t.name"))
-    check(first_ticks["ephemeris/state"] == 0, f"the recording starts at ephemeris tick {first_ticks['ephemeris/state']}")
+    check(dict(starts)["ephemeris/state"] == 1, f"ephemeris/state first heard at sequence {dict(starts)['ephemeris/state']}")
+    before_start = sum(first - 1 for _, first in starts)
+    meta = dict(query(path, "SELECT key, value FROM metadata"))
+    check(int(meta.get("samples_before_start", "0")) == before_start,
+          f"the recording counts {meta.get('samples_before_start', '0')} samples before its writers were heard, its "
+          f"first sequence numbers say {before_start}: {starts}")
+    log(f"first sequence heard per writer: {starts}")
     before = counts_by_topic(path)
     listed = analyze(c, "export", "--recording", path, "--list")
     check(cmd in listed["maneuvers"] and hold in listed["maneuvers"], f"maneuvers listed: {listed['maneuvers']}")

@@ -7,18 +7,10 @@
 #include "ephemeris/ephemeris_model.hpp"
 #include "gnc_common.h"
 #include "gnc_ephemeris.h"
+#include "bus/wire_math.hpp"
 #include "math/rotation.hpp"
 
 namespace gnc::bus {
-
-gnc::Vector3 to_wire(const math::Vec3& v);
-math::Vec3 from_wire(const gnc::Vector3& v);
-// Scalar first on the wire, canonical sign (w >= 0).
-gnc::Quaternion to_wire(const math::Quat& q);
-math::Quat from_wire(const gnc::Quaternion& q);
-// True when every component is finite and the norm is 1 within tolerance.
-bool is_valid_unit(const gnc::Quaternion& q, double tolerance = 1e-6);
-bool is_finite(const gnc::Vector3& v);
 
 gnc::Header make_header(std::string_view source, std::uint64_t seq, double t_s, std::uint64_t tick);
 

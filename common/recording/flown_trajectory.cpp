@@ -6,15 +6,13 @@
 #include <stdexcept>
 
 #include "bus/topics.hpp"
+#include "bus/wire_math.hpp"
 #include "gnc_attitude.h"
 #include "gnc_ephemeris.h"
 #include "recording/cdr_decode.hpp"
 
 namespace gnc::recording {
 namespace {
-
-math::Vec3 vec(const gnc::Vector3& v) { return {v.x(), v.y(), v.z()}; }
-math::Quat quat(const gnc::Quaternion& q) { return math::Quat(q.w(), q.x(), q.y(), q.z()); }
 
 const std::string kAttitude(bus::kAttitudeState.name);
 const std::string kEphemeris(bus::kEphemerisState.name);
@@ -71,12 +69,12 @@ FlownTrajectory flown_trajectory(Reader& recording, const std::string& maneuver_
     trajectory::TrajectorySample s;
     s.t_s = e->second.header().stamp().t_s();
     if (!std::isfinite(s.t_s) || (!out.samples.empty() && s.t_s <= out.samples.back().t_s)) continue;  // sim time must increase
-    s.q_B_I = quat(a.q_B_I());
-    s.w_B = vec(a.w_B());
-    s.tau_B = vec(a.tau_applied_B());
-    s.r_I = vec(e->second.r_I());
-    s.v_I = vec(e->second.v_I());
-    s.sun_I = vec(e->second.sun_I());
+    s.q_B_I = bus::from_wire(a.q_B_I());
+    s.w_B = bus::from_wire(a.w_B());
+    s.tau_B = bus::from_wire(a.tau_applied_B());
+    s.r_I = bus::from_wire(e->second.r_I());
+    s.v_I = bus::from_wire(e->second.v_I());
+    s.sun_I = bus::from_wire(e->second.sun_I());
     s.sunlit = e->second.sunlit();
     out.samples.push_back(s);
   }

@@ -1,5 +1,6 @@
 #include "history.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -32,7 +33,7 @@ std::string iso_utc(std::int64_t ns) {
 }
 
 nlohmann::json as_json(const CommandHistory& h) {
-  return {{"command_id", h.command_id}, {"kind", h.kind}, {"sender", h.sender}, {"sent_t_s", h.sent_t_s},
+  return {{"command_id", h.command_id}, {"kind", h.kind}, {"sender", h.sender}, {"received_t_s", std::isnan(h.received_t_s) ? nlohmann::json() : nlohmann::json(h.received_t_s)},
           {"sent_utc", h.sends ? iso_utc(h.sent_receive_time_ns) : ""}, {"sends", h.sends}, {"command", h.command},
           {"acks", h.acks}};
 }
@@ -41,7 +42,7 @@ void print_text(const CommandHistory& h) {
   if (h.sends == 0) {
     std::cout << "[t=       ?   ] " << h.command_id << "  (command not recorded: sent before the recorder ran)\n";
   } else {
-    std::cout << stamp(h.sent_t_s) << " " << h.command_id << "  " << h.kind << "  from " << (h.sender.empty() ? "?" : h.sender)
+    std::cout << (std::isnan(h.received_t_s) ? std::string("[t=      ---  ]") : stamp(h.received_t_s)) << " " << h.command_id << "  " << h.kind << "  from " << (h.sender.empty() ? "?" : h.sender)
               << " at " << iso_utc(h.sent_receive_time_ns) << (h.sends > 1 ? "  (sent " + std::to_string(h.sends) + " times)" : "")
               << "\n";
   }
@@ -74,14 +75,15 @@ std::vector<CommandHistory> command_history(recording::Reader& rec) {
       if (h.sends++ == 0) {
         h.kind = kind_name(c.kind());
         h.sender = m.writer_participant;
-        h.sent_t_s = c.header().stamp().t_s();
         h.sent_receive_time_ns = m.receive_time_ns;
         h.command = to_json(c);
         h.command.erase("event");
       }
     } else if (m.topic == bus::kGroundAck.name) {
       const auto a = recording::decode_cdr<gnc::CommandAck>(m.data);
-      entry(text(a.command_id())).acks.push_back({{"t_s", a.header().stamp().t_s()}, {"service", text(a.header().source())},
+      auto& h = entry(text(a.command_id()));
+      if (h.acks.empty()) h.received_t_s = a.header().stamp().t_s();
+      h.acks.push_back({{"t_s", a.header().stamp().t_s()}, {"service", text(a.header().source())},
                                                  {"state", ack_state_name(a.state())}, {"reason", text(a.reason())}});
     }
   });

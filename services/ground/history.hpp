@@ -2,6 +2,7 @@
 // `gnc-ground history --recording FILE`: every ground command of a flight recording (docs/recording.md) with who
 // sent it, when, and its whole ack lifecycle from every service that answered -- what a `watch` that was not
 // running at the time never saw. Read from the recording (SQLite and Fast CDR, no participant).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct HistoryOptions {
 // ignored by the services as duplicates), then each ack in the order received.
 struct CommandHistory {
   std::string command_id, kind, sender;
-  double sent_t_s = 0.0;
+  // The ground has no sim clock (a command's own stamp is 0): the sim time is that of its first ack, when a
+  // service received it; NaN without any ack.
+  double received_t_s = std::numeric_limits<double>::quiet_NaN();
   std::int64_t sent_receive_time_ns = 0;
   int sends = 0;  // 0: the command itself was not recorded (sent before the recorder ran)
   nlohmann::json command;              // the command's fields

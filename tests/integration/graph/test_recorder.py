@@ -169,7 +169,10 @@ def check_topics(c):
     res = subprocess.run([c.ground_exe, "--domain", str(c.domain), "--json", "topics", "--listen-s", "3"], capture_output=True,
                          text=True, env=c.env, timeout=60)
     check(res.returncode == 0, f"gnc-ground topics exited {res.returncode}: {res.stderr[-300:]}")
-    listed = {t["topic"]: t for t in json.loads(res.stdout.strip().splitlines()[-1])["topics"]}
+    # Fast DDS writes its own error log lines to stdout (e.g. at a participant's shutdown): the summary is the JSON line.
+    summary = [l for l in res.stdout.splitlines() if l.startswith('{"domain"')]
+    check(summary, f"gnc-ground topics printed no summary: {res.stdout[-300:]}")
+    listed = {t["topic"]: t for t in json.loads(summary[-1])["topics"]}
     owners = {"ephemeris/state": "gnc-ephemeris", "attitude/state": "gnc-actuator-sim",
               "attitude/command": "gnc-attitude-planner", "thermal/status": "gnc-thermal-monitor"}
     for topic, owner in owners.items():
@@ -195,6 +198,8 @@ def check_history(c, path, w, ids):
         live = [(a["service"], a["state"]) for a in w.acks(cmd_id)]
         check(recorded == live, f"{cmd_id}: recorded lifecycle {recorded} != the live watch's {live}")
         check(recorded and recorded[-1][1] == "COMPLETED", f"{cmd_id}: recorded lifecycle {recorded}")
+        check(h["received_t_s"] == w.acks(cmd_id)[0]["t_s"],
+              f"{cmd_id}: history says received at t={h['received_t_s']}, the watch's first ack is at {w.acks(cmd_id)[0]['t_s']}")
     log(f"history: {len(history)} commands; {ids[0]}: {[a['state'] for a in history[ids[0]]['acks']]}")
 
 

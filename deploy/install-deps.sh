@@ -18,6 +18,9 @@ packages=(
   libsqlite3-dev sqlite3
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the operator console (docs/console.md): HTTP server library and the page's chart library; its browser test
+  # drives headless Chromium through Selenium
+  libcpp-httplib-dev libjs-chart.js chromium chromium-driver python3-selenium
   # tools used by the launcher, tests and docs generation
   python3 procps psmisc gnuplot-nox openssl
   # a foreign DDS implementation for security.outsiders (Cyclone DDS's ddsperf, no credentials)

@@ -1,5 +1,6 @@
 #include "bus/bus.hpp"
 
+#include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -46,8 +47,10 @@ Bus::Bus(const BusOptions& options) : domain_id_(options.domain_id), insecure_(o
   // otherwise get its dead predecessor's id, hence its shared-memory port number, while the other processes
   // still hold the dead port open -- samples to the restarted service vanish there. Ports of ids 1..100 stay
   // inside the domain's 250-port range; if the id is taken by a live process, Fast DDS picks one itself.
+  // A second participant of the same process (the console's operator participant) starts half the range away.
   if (qos.wire_protocol().participant_id < 0) {
-    qos.wire_protocol().participant_id = 1 + static_cast<int32_t>(::getpid() % 100);
+    static std::atomic<int> created_here{0};
+    qos.wire_protocol().participant_id = 1 + static_cast<int32_t>((::getpid() + 50 * created_here++) % 100);
     participant_ = create(factory, options.domain_id, qos);
     if (!participant_) qos.wire_protocol().participant_id = -1;
   }

@@ -131,12 +131,14 @@ class ServiceRuntime {
   // A reader that judges nothing: every sample DDS delivers (forged or not: judging is the consumers' business)
   // goes to `on_sample` on the logic thread with its SampleInfo (writer, sequence number, reception time), and every
   // sample without data (an instance unregistered or disposed) to `on_no_data`. For an observer that keeps what
-  // arrived (the recorder); backlog_samples as bus::ReaderExtras'.
+  // arrived (the recorder, the console); backlog_samples as bus::ReaderExtras'; liveliness changes of its writers go
+  // to `on_liveliness` on the logic thread.
   template <typename T, typename PubSubType>
   std::unique_ptr<bus::Reader<T, PubSubType>> unjudged_reader(const bus::TopicSpec& spec,
                                                               std::function<void(const T&, const bus::fdds::SampleInfo&)> on_sample,
                                                               std::function<void(const bus::fdds::SampleInfo&)> on_no_data,
-                                                              std::int32_t backlog_samples = 0) {
+                                                              std::int32_t backlog_samples = 0,
+                                                              std::function<void(const bus::LivelinessChange&)> on_liveliness = {}) {
     declare(spec, true);
     bus::ReaderExtras extras;
     extras.backlog_samples = backlog_samples;
@@ -149,7 +151,10 @@ class ServiceRuntime {
         [this, topic, f = std::move(on_sample)](const T& s, const bus::fdds::SampleInfo& info) {
           post([this, topic, f, s, info] { contained_unjudged(topic, [&] { f(s, info); }); });
         },
-        typename bus::Reader<T, PubSubType>::OnLiveliness{}, std::move(extras));
+        on_liveliness ? typename bus::Reader<T, PubSubType>::OnLiveliness(
+                            [this, f = std::move(on_liveliness)](const bus::LivelinessChange& c) { post([f, c] { f(c); }); })
+                      : typename bus::Reader<T, PubSubType>::OnLiveliness{},
+        std::move(extras));
     deadline_sources_.push_back([p = r.get()] { return p->deadline_misses(); });
     return r;
   }

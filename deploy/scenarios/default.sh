@@ -12,6 +12,7 @@
 #   4. the alarms acknowledged;
 #   5. a closing summary: propellant per maneuver and in total, alarms raised / cleared / acknowledged, and where
 #      the flight recording is (with the commands that re-screen the frozen-sun pitch from it).
+# The operator console's address (gnc-console, docs/console.md) is printed first: the whole run can be watched there.
 # A live monitor (`gnc-ground watch`) runs in the background throughout: acks, plans, alarms, service
 # liveliness, and attitude and thermal-status lines every 5 sim minutes. Exit code 0 when both maneuvers
 # completed and an actual alarm was raised and acknowledged.
@@ -59,6 +60,16 @@ trap stop_watches EXIT
 
 step "iss-gnc default scenario on DDS domain $GNC_DOMAIN (lockstep time, beta = 0)"
 note "live monitor below: [t= sim s] ACK / PLAN / ALARM / ATT / THERM lines; [wall] service liveliness"
+# The operator console (docs/console.md) writes its address, with the per-run operator token, into the state dir.
+if [ -n "${GNC_STATE_DIR:-}" ]; then
+    n=0
+    until [ -s "$GNC_STATE_DIR/console.url" ] || [ "$n" -ge 50 ]; do n=$((n + 1)); sleep 0.1; done
+    if [ -s "$GNC_STATE_DIR/console.url" ]; then
+        note "operator console (open it in a browser on this machine): $(cat "$GNC_STATE_DIR/console.url")"
+    else
+        note "operator console: not up (see its log, console.log in $LOGS)"
+    fi
+fi
 "$BIN/gnc-ground" --domain "$GNC_DOMAIN" ${GNC_INSECURE:+--insecure} watch --every-s 300 &
 WATCHES="$WATCHES $!"
 "$BIN/gnc-ground" --domain "$GNC_DOMAIN" ${GNC_INSECURE:+--insecure} --json watch --every-s 10 >"$EVENTS" 2>/dev/null &

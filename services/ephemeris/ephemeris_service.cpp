@@ -149,7 +149,10 @@ bool EphemerisService::start_readers_matched() const {
   const auto& topology = rt_.topology();
   std::set<std::string> names(topology.lockstep_required.begin(), topology.lockstep_required.end());
   names.insert(topology.lockstep_optional.begin(), topology.lockstep_optional.end());
-  if (options_.wait_for_observers) names.merge(rt_.observers_of(std::string(bus::kEphemerisState.name)));
+  // The observers (recorder, console) only once they are on the bus: the launcher starts the recorder first so that
+  // tick 0 is recorded, and an observer that is not running (a console that could not bind its port) must not
+  // keep the clock from starting.
+  if (options_.wait_for_observers) names = bus::readers_to_wait_for(rt_.bus(), names, rt_.observers_of(std::string(bus::kEphemerisState.name)));
   const auto count = std::max(static_cast<std::size_t>(options_.wait_for_readers), names.size());
   return bus::readers_matched(rt_.bus(), *state_writer_, names, count);
 }

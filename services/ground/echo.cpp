@@ -5,7 +5,7 @@
 
 #include "bus/bus.hpp"
 #include "bus/topic_types.hpp"
-#include "format.hpp"
+#include "ground_format/format.hpp"
 #include "runtime/event_queue.hpp"
 #include "runtime/shutdown.hpp"
 

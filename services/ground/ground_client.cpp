@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "bus/convert.hpp"
-#include "format.hpp"
+#include "ground_format/format.hpp"
 #include "runtime/topology.hpp"
 
 namespace gnc::ground {

@@ -5,23 +5,12 @@
 #include <map>
 
 #include "bus/topics.hpp"
-#include "format.hpp"
+#include "ground_format/format.hpp"
 #include "gnc_ground.h"
 #include "recording/cdr_decode.hpp"
 
 namespace gnc::ground {
 namespace {
-
-const char* kind_name(gnc::GroundCommandKind k) {
-  switch (k) {
-    case gnc::GROUND_MANEUVER: return "MANEUVER";
-    case gnc::GROUND_HOLD: return "HOLD";
-    case gnc::GROUND_ABORT: return "ABORT";
-    case gnc::GROUND_ACK_ALARM: return "ACK_ALARM";
-    case gnc::GROUND_SET_TIME_SCALE: return "SET_TIME_SCALE";
-  }
-  return "UNKNOWN";
-}
 
 std::string iso_utc(std::int64_t ns) {
   const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000);
@@ -73,7 +62,7 @@ std::vector<CommandHistory> command_history(recording::Reader& rec) {
       const auto c = recording::decode_cdr<gnc::GroundCommand>(m.data);
       auto& h = entry(text(c.command_id()));
       if (h.sends++ == 0) {
-        h.kind = kind_name(c.kind());
+        h.kind = command_kind_name(c.kind());
         h.sender = m.writer_participant;
         h.sent_receive_time_ns = m.receive_time_ns;
         h.command = to_json(c);

@@ -20,7 +20,7 @@
 #include "echo.hpp"
 #include "history.hpp"
 #include "topics.hpp"
-#include "format.hpp"
+#include "ground_format/format.hpp"
 #include "ground_client.hpp"
 #include "rendezvous_command.hpp"
 

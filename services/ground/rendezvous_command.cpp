@@ -19,7 +19,7 @@
 #include "runtime/shutdown.hpp"
 #include "runtime/topology.hpp"
 #include "bus/topics.hpp"
-#include "format.hpp"
+#include "ground_format/format.hpp"
 #include "ground_client.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
 

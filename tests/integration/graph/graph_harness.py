@@ -43,7 +43,7 @@ EVERY_S = 10.0            # sim seconds between the watch's attitude/status line
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
 ATTEMPTS = 3
 SERVICES = ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner")
-SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner", "recorder")
+SERVICE_LOGS = ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner", "recorder", "console")
 LIFECYCLE = ("RECEIVED", "ACCEPTED", "PLANNING", "PLAN_READY", "EXECUTING", "COMPLETED")
 PR_SET_PDEATHSIG = 1
 

@@ -752,20 +752,20 @@ def case_default_graph():
     with Box("default-graph") as box:
         bin_dir = os.path.join(box.tmp, "bin")
         os.makedirs(bin_dir)
-        for exe in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-record"):
+        for exe in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-record", "gnc-console"):
             os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, exe))
         os.symlink(os.path.join(HERE, "fake_monitor.py"), os.path.join(bin_dir, "gnc-ground"))
         default = os.path.join(REPO, "deploy", "graph", "default.json")
         # the scenario lists the running services, then waits (bounded) until the fakes have printed their args
         script = ('cat "$GNC_PID_FILE"; for i in $(seq 200); do n=0; '
-                  'for s in ephemeris actuator-sim thermal-monitor attitude-planner recorder; do '
+                  'for s in ephemeris actuator-sim thermal-monitor attitude-planner recorder console; do '
                   'grep -qs " up pid=" "$GNC_LOG_DIR/$s.log" && n=$((n + 1)); done; '
-                  '[ $n = 5 ] && exit 0; sleep 0.1; done; exit 1')
+                  '[ $n = 6 ] && exit 0; sleep 0.1; done; exit 1')
         run = box.launch("--set", "ephemeris.beta-deg=-30", "--run-after", script, graph=default, bin_dir=bin_dir)
         check(run.wait() == 0, f"exit code {run.proc.returncode}, expected 0")
         out = run.output()
         listed = sorted(line.split()[0] for line in service_lines(out, "scenario"))
-        check(listed == ["actuator-sim", "attitude-planner", "ephemeris", "recorder", "thermal-monitor"],
+        check(listed == ["actuator-sim", "attitude-planner", "console", "ephemeris", "recorder", "thermal-monitor"],
               f"services up during the scenario: {listed}")
         check(re.search(r"^\[launcher\] +rendezvous-planner skipped: optional, .*gnc-rendezvous-planner not found$",
                         out, re.M), "missing optional rendezvous planner not reported")
@@ -778,7 +778,7 @@ def case_default_graph():
         started = [m.group(1) for m in re.finditer(r"^\[launcher\] +(\S+) started", out, re.M)]
         check(started[-1] == "ephemeris", f"the clock master must start last (after its readers): {started}")
         state = os.path.join(run.log_dir, "state")
-        for name in ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner", "recorder"):
+        for name in ("ephemeris", "actuator-sim", "thermal-monitor", "attitude-planner", "recorder", "console"):
             check(f" --state-dir {state}" in run.log(name) and "restored count=0" in run.log(name),
                   f"{name} did not get --state-dir {state}: " + run.log(name)[:400])
         check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): {re.escape(bin_dir)}/gnc-ground --domain 97 "
@@ -786,7 +786,8 @@ def case_default_graph():
         with open(default) as f:
             grace = json.load(f)["monitor"]["lost_grace_s"]
         check(f"hang detection: a service lost for {grace:g} s is SIGKILLed and restarted (actuator-sim, thermal-monitor, "
-              "attitude-planner, recorder, ephemeris)" in out, f"hang detection not on for the flight services and the recorder (grace {grace:g} s)")
+              "attitude-planner, recorder, console, ephemeris)" in out,
+              f"hang detection not on for the flight services, the recorder and the console (grace {grace:g} s)")
 
         os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, "gnc-rendezvous-planner"))
         # The scenario waits (bounded) for the optional service's first lines: it starts last, and a loaded machine

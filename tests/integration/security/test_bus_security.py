@@ -205,8 +205,15 @@ def latest_sim_time(w):
 
 
 def health_of(c, pid):
-    """The system/health samples of process `pid` seen by the viewer within 3 s."""
-    return [h for h in c.health_samples() if h.get("pid") == pid]
+    """The system/health samples of process `pid` seen by a new viewer: at least two (health is 1 Hz) if it is
+    counting. The viewer authenticates with every service first, which can take seconds on a loaded machine (seen:
+    one sample in a 3-s window under two busy loops), so up to three 4-s windows."""
+    samples = []
+    for _ in range(3):
+        samples = [h for h in c.health_samples(duration_s=4) if h.get("pid") == pid]
+        if len(samples) >= 2:
+            break
+    return samples
 
 
 def case_restarts(c):

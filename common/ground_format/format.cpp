@@ -1,4 +1,4 @@
-#include "format.hpp"
+#include "ground_format/format.hpp"
 
 #include <algorithm>
 
@@ -32,6 +32,17 @@ std::string refusal_summary(const gnc::ServiceHealth& h) {
 }  // namespace
 
 std::string stamp(double t_s) { return fmt("[t=%9.1f s]", t_s); }
+
+const char* command_kind_name(gnc::GroundCommandKind k) {
+  switch (k) {
+    case gnc::GROUND_MANEUVER: return "MANEUVER";
+    case gnc::GROUND_HOLD: return "HOLD";
+    case gnc::GROUND_ABORT: return "ABORT";
+    case gnc::GROUND_ACK_ALARM: return "ACK_ALARM";
+    case gnc::GROUND_SET_TIME_SCALE: return "SET_TIME_SCALE";
+  }
+  return "UNKNOWN";
+}
 
 const char* ack_state_name(gnc::AckState s) {
   switch (s) {

@@ -1,5 +1,6 @@
 #pragma once
-// One line per event for operators (sim time first), or one JSON object per line (--json).
+// One line per event for operators (sim time first), or one JSON object per sample: how the ground tools
+// (gnc-ground, gnc-console) show bus samples. IDL types only, no participant.
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 namespace gnc::ground {
 
 const char* ack_state_name(gnc::AckState state);
+const char* command_kind_name(gnc::GroundCommandKind kind);  // MANEUVER, HOLD, ...
 const char* alarm_state_name(gnc::AlarmState state);
 const char* alarm_kind_name(gnc::AlarmKind kind);
 // A maneuver in flight against its plan: percent, elapsed and remaining sim minutes, attitude error, propellant

@@ -1,0 +1,2 @@
+gnc_unit_test(console_tests decimated_series_test.cpp command_request_test.cpp console_model_test.cpp)
+target_link_libraries(console_tests PRIVATE gnc_console)

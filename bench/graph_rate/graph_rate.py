@@ -14,7 +14,8 @@ each service's CPU time per tick (from /proc, over EXECUTING -> COMPLETED) and c
 
 Variants (--variants): `full` is the graph file as is; `no-thermal` drops the thermal monitor (the clock then
 waits for actuator and planner only, so the chain is two hops instead of three); the difference in wall time
-per tick is the cost of the thermal hop (one DDS hop + the monitor's work). Standard library only; Linux.
+per tick is the cost of the thermal hop (one DDS hop + the monitor's work). `no-console` and `no-observers` drop the
+operator console, and the console and the flight recorder: what the observers cost the lockstep rate. Standard library only; Linux.
 """
 import argparse
 import ctypes
@@ -41,6 +42,9 @@ VARIANTS = {
     # name: (services removed from the graph, ephemeris --wait-for)
     "full": ((), None),
     "no-thermal": (("thermal-monitor",), 2),
+    # the observers' cost: the graph without the operator console, and without the console and the recorder
+    "no-console": (("console",), None),
+    "no-observers": (("console", "recorder"), None),
 }
 
 

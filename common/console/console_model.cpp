@@ -91,8 +91,8 @@ void ConsoleModel::on_ephemeris(const gnc::EphemerisState& s, double wall_s) {
 
 void ConsoleModel::on_attitude(const gnc::AttitudeState& s) {
   // The propellant on board when the plan's maneuver starts: its use is what flows from then on.
+  // A console that joins (or restarts) after the start never saw it: the use is unknown (null), not guessed.
   if (plan_ && s.header().stamp().t_s() <= plan_->start_t_s()) propellant_at_start_kg_ = s.propellant_kg();
-  if (plan_ && !propellant_at_start_kg_) propellant_at_start_kg_ = s.propellant_kg();  // joined mid-maneuver
   attitude_ = s;
 }
 

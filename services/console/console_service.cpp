@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <fstream>
 #include <random>
 
 #include "bus/convert.hpp"
@@ -68,11 +69,25 @@ void write_private_file(const std::string& path, const std::string& text) {
   if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
 }
 
+// The token of an earlier console of this run (its console.url), so that a console restarted by the launcher does
+// not lock out the operator's open page; a fresh one otherwise.
+std::string token_for(const std::string& url_file) {
+  std::ifstream in(url_file);
+  std::string url;
+  std::getline(in, url);
+  const auto at = url.find("#token=");
+  if (at != std::string::npos) {
+    const std::string token = url.substr(at + 7);
+    if (token.size() == 32 && token.find_first_not_of("0123456789abcdef") == std::string::npos) return token;
+  }
+  return new_token();
+}
+
 }  // namespace
 
 ConsoleService::ConsoleService(runtime::ServiceRuntime& rt, const config::IssConfig& config, ConsoleOptions options,
                                bus::Bus* operator_bus, std::string why_not)
-    : rt_(rt), options_(std::move(options)), model_(config.thermal), feed_(20000), token_(new_token()), why_not_(why_not) {
+    : rt_(rt), options_(std::move(options)), model_(config.thermal), feed_(20000), token_(options_.url_file.empty() ? new_token() : token_for(options_.url_file)), why_not_(why_not) {
   model_.set_commanding(operator_bus != nullptr, why_not);
   if (operator_bus) command_writer_ = std::make_unique<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(*operator_bus, bus::kGroundCommand);
   const auto wall = [this] { return seconds_since(started_); };

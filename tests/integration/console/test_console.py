@@ -9,13 +9,16 @@ default graph (started by the launcher, console included) fly a frozen-sun pitch
 - Acknowledge on the page makes the alarm ACKNOWLEDGED on the bus;
 - the page's alarm value is the bus's, and the decimated SSV curve keeps the worst window: its minimum equals the
   monitor's own minimum window average (the console bins by the minimum, so decimation cannot hide the violation);
-- the browser logged no error other than the refused requests.
+- the console SIGKILLed: the launcher restarts it, the open page reconnects by itself, the acknowledged alarm comes
+  back from the bus's durable history, and the same operator token commands again (a hold, ACCEPTED);
+- the browser logged no error other than the refused requests (and the reconnection).
 A screenshot of each state is kept in --artifacts (look at them).
 Usage: test_console.py CASE --bin-dir DIR --repo DIR --artifacts DIR      (case: browser_frozen_sun)
 """
 import json
 import math
 import os
+import signal
 import sys
 import time
 import urllib.error
@@ -197,8 +200,26 @@ def case_browser_frozen_sun(c):
         sim_span = state["sim"]["t_s"]
         check(len(state["series"]) <= sim_span / 5.0 + 200, f"{len(state['series'])} chart points for {sim_span:.0f} s of sim: not decimated")
         log(f"{len(state['series'])} chart points for {sim_span:.0f} sim s; curve minimum {min(window):.4f} deg/min = monitor's")
+        # The bad day: the console SIGKILLed. The launcher restarts it; the open page reconnects by itself (its sim time
+        # moves again), the alarms come back from the bus's durable history, and the operator's token still commands.
+        old = c.pids()["console"]
+        t_kill = float(attr(driver, "#sim-time", "data-t-s"))
+        os.kill(old, signal.SIGKILL)
+        new = c.wait_for("a new console pid", lambda: (lambda p: p if p not in (None, old) else None)(c.pids().get("console")), 30)
+        wait_page(c, "sim time moving again after the restart", lambda: float(attr(driver, "#sim-time", "data-t-s")) > t_kill + 60 or None, 60)
+        wait_page(c, "the acknowledged alarm after the restart", lambda: attr(driver, arow, "data-state") == "ACKNOWLEDGED" or None, 20)
+        driver.find_element(By.ID, "hold-attitude").clear()
+        before = set(e["command_id"] for e in w.events("ack"))
+        driver.find_element(By.ID, "hold-send").click()
+        held = wait_page(c, "202 for the hold after the restart", lambda: (lambda el: el.text if "202" in el.text and "hold" in el.text else None)(
+            driver.find_element(By.ID, "command-status")), 20)
+        hold_id = next(word for word in held.replace(":", " ").split() if word.startswith("console-"))
+        check(hold_id not in before, f"{hold_id} was seen before")
+        w.wait_ack(hold_id, "ACCEPTED", 30)
+        log(f"console SIGKILLed (pid {old} -> {new}): the page reconnected, and the same token commanded {hold_id}")
+        shot(driver, "6-after-console-restart")
         errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE" and "status of 403" not in e["message"]
-                  and "status of 400" not in e["message"]]
+                  and "status of 400" not in e["message"] and "api/events" not in e["message"]]
         check(not errors, f"browser errors: {errors[:3]}")
     finally:
         driver.quit()

@@ -294,8 +294,29 @@ class Case:
             time.sleep(0.1)
         return left
 
+    def process_snapshot(self):
+        """Each marked process as the kernel sees it right now (state, where it sleeps, CPU ticks, threads): taken on
+        a failure before anything is stopped, so a stalled graph says whether its processes were running, sleeping
+        in a lock, or blocked on the disk (D)."""
+        rows = []
+        for pid in marked_processes(self.marker):
+            try:
+                with open(f"/proc/{pid}/stat") as f:
+                    stat = f.read()
+                with open(f"/proc/{pid}/wchan") as f:
+                    wchan = f.read().strip() or "-"
+                name = stat[stat.index("(") + 1:stat.rfind(")")]
+                fields = stat[stat.rfind(")") + 2:].split()
+                rows.append(f"{pid} {name} state {fields[0]} wchan {wchan} utime {fields[11]} stime {fields[12]} threads {fields[17]}")
+            except (OSError, ValueError, IndexError):
+                continue
+        return rows
+
     def cleanup(self, failed):
         """Always runs: stop whatever is still running, SIGKILL what is left, keep the temp dir on failure."""
+        if failed:
+            for row in self.process_snapshot():
+                log(f"{self.name}: at the failure: {row}")
         for w in self.watches:
             w.stop()
         for p in self.children:

@@ -98,6 +98,15 @@ TEST(ConsoleModel, ProgressAndPropellantOfTheManeuverInFlight) {
   EXPECT_EQ(m.state(2.0)["maneuver"]["phase"], "COMPLETED");
 }
 
+TEST(ConsoleModel, PropellantUseIsUnknownToAConsoleThatJoinedAfterTheStart) {
+  ConsoleModel m({});
+  m.on_plan(turning_plan(100.0, 200.0, 1.0));
+  m.on_ephemeris(ephemeris(150.0, 1500), 0.0);
+  m.on_attitude(attitude(150.0, 1.75));
+  EXPECT_TRUE(m.state(0.0)["maneuver"]["propellant_used_kg"].is_null());
+  EXPECT_DOUBLE_EQ(m.state(0.0)["maneuver"]["percent"].get<double>(), 25.0);
+}
+
 TEST(ConsoleModel, ThePredictedCurveOfAKnownRotation) {
   ConsoleModel m({});
   m.on_plan(turning_plan(0.0, 3600.0, 2.5));

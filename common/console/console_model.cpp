@@ -123,12 +123,16 @@ void ConsoleModel::on_alarm(const gnc::SsvAlarm& a) {
 }
 
 void ConsoleModel::on_plan(const gnc::ManeuverPlan& p) {
+  // The same plan again (the durable history after the recording, or a reconnect) keeps what was learnt about it.
+  const bool same = plan_ && plan_->plan_id() == p.plan_id() && plan_->start_t_s() == p.start_t_s();
+  const auto propellant_at_start = propellant_at_start_kg_;
   plan_ = p;
   plan_samples_.assign(p.samples().begin(), p.samples().end());
   plan_->samples().clear();
   plan_sun_I_.reset();
   propellant_at_start_kg_.reset();
   if (attitude_ && attitude_->header().stamp().t_s() <= p.start_t_s()) propellant_at_start_kg_ = attitude_->propellant_kg();
+  if (same && !propellant_at_start_kg_) propellant_at_start_kg_ = propellant_at_start;
   compute_predicted();
 }
 
@@ -198,6 +202,7 @@ void ConsoleModel::on_ack(const gnc::CommandAck& a) {
   // Transient-local acks come again after a reconnect: keep each (service, state) once.
   for (const auto& seen : view.acks)
     if (seen.service == ack.service && seen.state == ack.state) return;
+  if (!view.sent_t_s && view.acks.empty()) view.sent_t_s = ack.t_s;  // a recorded command: when a service received it
   view.acks.push_back(std::move(ack));
 }
 

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "bus/convert.hpp"
 #include "console/command_request.hpp"
+#include "console_restore.hpp"
 #include "runtime/service_options.hpp"
 
 namespace gnc::services {
@@ -89,6 +91,16 @@ ConsoleService::ConsoleService(runtime::ServiceRuntime& rt, const config::IssCon
                                bus::Bus* operator_bus, std::string why_not)
     : rt_(rt), options_(std::move(options)), model_(config.thermal), feed_(20000), token_(options_.url_file.empty() ? new_token() : token_for(options_.url_file)), why_not_(why_not) {
   model_.set_commanding(operator_bus != nullptr, why_not);
+  if (!options_.recording.empty() && std::filesystem::exists(options_.recording)) {
+    try {
+      const auto n = restore_from_recording(model_, options_.recording);
+      rt_.log().info("view started from " + options_.recording + ": " + std::to_string(n.commands) + " commands, " +
+                     std::to_string(n.acks) + " acks, " + std::to_string(n.alarms) + " alarm states, " + std::to_string(n.plans) +
+                     " plans, " + std::to_string(n.statuses) + " thermal statuses");
+    } catch (const std::exception& e) {
+      rt_.log().warn("view not started from " + options_.recording + ": " + e.what());
+    }
+  }
   if (operator_bus) command_writer_ = std::make_unique<bus::Writer<gnc::GroundCommand, gnc::GroundCommandPubSubType>>(*operator_bus, bus::kGroundCommand);
   const auto wall = [this] { return seconds_since(started_); };
   const auto keep = [this](auto reader) { readers_.push_back(std::shared_ptr<void>(std::move(reader))); };

@@ -34,6 +34,7 @@ struct ConsoleOptions {
   std::string web_root;
   std::string chart_js = "/usr/share/javascript/chart.js/chart.min.js";
   std::string url_file;         // the operator's address with the token, written 0600 (default: state dir/console.url)
+  std::string recording;        // a flight recording to start the view from, if it exists (default: state dir/recording.db3)
   std::chrono::milliseconds update_period{250};
 };
 

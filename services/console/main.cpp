@@ -20,10 +20,14 @@ int main(int argc, char** argv) {
   app.add_option("--chart-js", options.chart_js, "Chart.js to serve (Debian package libjs-chart.js)")->capture_default_str();
   app.add_option("--url-file", options.url_file,
                  "Write the operator's address, with its token, to this file (mode 0600; default: <state-dir>/console.url)");
+  app.add_option("--recording", options.recording,
+                 "Flight recording to start the view from when it exists (default: <state-dir>/recording.db3): the history, "
+                 "alarms, plan and chart of a running graph");
   app.add_option("--operator-identity", operator_identity, "Identity the console commands as (its PKI certificate)")->capture_default_str();
   app.add_flag("--view-only", view_only, "Do not command: no operator participant, every command request gets 503");
   return runtime::service_main(app, argc, argv, "gnc-console", common, [&](bus::Bus& bus, const config::IssConfig& config) {
     if (options.url_file.empty() && !common.state_dir.empty()) options.url_file = common.state_dir + "/console.url";
+    if (options.recording.empty() && !common.state_dir.empty()) options.recording = common.state_dir + "/recording.db3";
     runtime::ServiceRuntime rt(bus, "gnc-console", common);
     // Commands go out as the operator, from a participant of their own: the console's identity only reads.
     std::unique_ptr<bus::Bus> operator_bus;

@@ -9,8 +9,9 @@ default graph (started by the launcher, console included) fly a frozen-sun pitch
 - Acknowledge on the page makes the alarm ACKNOWLEDGED on the bus;
 - the page's alarm value is the bus's, and the decimated SSV curve keeps the worst window: its minimum equals the
   monitor's own minimum window average (the console bins by the minimum, so decimation cannot hide the violation);
-- the console SIGKILLed: the launcher restarts it, the open page reconnects by itself, the acknowledged alarm comes
-  back from the bus's durable history, and the same operator token commands again (a hold, ACCEPTED);
+- the console SIGKILLed: the launcher restarts it, the open page reconnects by itself, the view starts again from the
+  flight recording (the maneuver's history with its sender, the chart from before the restart), the acknowledged
+  alarm is there, and the same operator token commands again (a hold, ACCEPTED);
 - the browser logged no error other than the refused requests (and the reconnection).
 A screenshot of each state is kept in --artifacts (look at them).
 Usage: test_console.py CASE --bin-dir DIR --repo DIR --artifacts DIR      (case: browser_frozen_sun)
@@ -208,6 +209,14 @@ def case_browser_frozen_sun(c):
         new = c.wait_for("a new console pid", lambda: (lambda p: p if p not in (None, old) else None)(c.pids().get("console")), 30)
         wait_page(c, "sim time moving again after the restart", lambda: float(attr(driver, "#sim-time", "data-t-s")) > t_kill + 60 or None, 60)
         wait_page(c, "the acknowledged alarm after the restart", lambda: attr(driver, arow, "data-state") == "ACKNOWLEDGED" or None, 20)
+        # ...and the view starts from the flight recording: the maneuver's history entry with its sender, the chart
+        # from before the restart.
+        state = json.loads(urllib.request.urlopen(base + "api/state", timeout=10).read())
+        entry = next((e for e in state["commands"] if e["command_id"] == cmd), None)
+        check(entry and entry["kind"] == "MANEUVER" and "ground-operator" in entry["sender"] and entry["state"] == "COMPLETED",
+              f"the restarted console's history of {cmd}: {entry}")
+        check(state["series"] and state["series"][0][0] < exit_t, f"the restarted console's chart starts at "
+              f"t={state['series'][0][0] if state['series'] else None} s, not before the maneuver (t={exit_t} s)")
         driver.find_element(By.ID, "hold-attitude").clear()
         before = set(e["command_id"] for e in w.events("ack"))
         driver.find_element(By.ID, "hold-send").click()

@@ -107,6 +107,21 @@ TEST(ConsoleModel, PropellantUseIsUnknownToAConsoleThatJoinedAfterTheStart) {
   EXPECT_DOUBLE_EQ(m.state(0.0)["maneuver"]["percent"].get<double>(), 25.0);
 }
 
+TEST(ConsoleModel, TheSamePlanAgainKeepsThePropellantAtItsStart) {
+  ConsoleModel m({});
+  m.on_plan(turning_plan(100.0, 200.0, 1.0));
+  m.on_attitude(attitude(99.9, 1.25));
+  m.on_ephemeris(ephemeris(150.0, 1500), 0.0);
+  m.on_attitude(attitude(150.0, 1.75));
+  m.on_plan(turning_plan(100.0, 200.0, 1.0));  // resent by its durable history
+  EXPECT_DOUBLE_EQ(m.state(0.0)["maneuver"]["propellant_used_kg"].get<double>(), 0.5);
+  m.on_plan(turning_plan(400.0, 200.0, 1.0));  // another plan (same id, another start): counted from its own start
+  m.on_attitude(attitude(399.9, 2.0));
+  m.on_ephemeris(ephemeris(450.0, 4500), 0.0);
+  m.on_attitude(attitude(450.0, 2.25));
+  EXPECT_DOUBLE_EQ(m.state(0.0)["maneuver"]["propellant_used_kg"].get<double>(), 0.25);
+}
+
 TEST(ConsoleModel, ThePredictedCurveOfAKnownRotation) {
   ConsoleModel m({});
   m.on_plan(turning_plan(0.0, 3600.0, 2.5));

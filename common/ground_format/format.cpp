@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <cstdio>
+#include <ctime>
 
 namespace gnc::ground {
 namespace {
@@ -281,6 +282,15 @@ std::string progress_line(const gnc::AttitudeState& s, const gnc::ManeuverPlan& 
          fmt("%.1f", j["remaining_min"].get<double>()) + " min left  err " + fmt("%.3f", s.attitude_error_deg()) +
          " deg  propellant " + fmt("%.2f", j["propellant_used_kg"].get<double>()) + " of " +
          fmt("%.2f", p.predicted_propellant_kg()) + " kg predicted";
+}
+
+std::string iso_utc(std::int64_t ns) {
+  const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
 std::string line(const gnc::AttitudeState& s) {

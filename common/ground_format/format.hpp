@@ -44,6 +44,8 @@ std::string line(const gnc::ManeuverPlan& plan);
 std::string line(const gnc::ServiceHealth& health);
 std::string line(const gnc::AttitudeState& state);
 std::string stamp(double t_s);
+// A wall-clock time (ns since the Unix epoch) as ISO 8601 UTC to the second, e.g. 2026-12-24T10:41:39Z.
+std::string iso_utc(std::int64_t ns);
 
 // A bounded IDL string as the operator may see it: any bytes, printed escaped (bus::printable) in text and JSON
 // alike, so a forged id neither stops `watch --json` nor writes control sequences to a terminal.

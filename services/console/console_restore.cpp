@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "bus/topics.hpp"
+#include "ground_format/format.hpp"
 #include "gnc_attitude.h"
 #include "gnc_ground.h"
 #include "gnc_plan.h"
@@ -13,15 +14,6 @@
 
 namespace gnc::services {
 namespace {
-
-std::string iso_utc(std::int64_t ns) {
-  const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000);
-  std::tm tm{};
-  gmtime_r(&s, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // The recorder keeps every sample as it came, forged ones too: the view takes a stream only from the participant that
 // owns it (on an insecure bus, where no participant is known, from whoever wrote it).
@@ -44,7 +36,7 @@ RestoredCounts restore_from_recording(console::ConsoleModel& model, const std::s
     });
   };
   each(bus::kGroundCommand, [&](const recording::Message& m) {
-    model.on_command(recording::decode_cdr<gnc::GroundCommand>(m.data), m.writer_participant, iso_utc(m.receive_time_ns));
+    model.on_command(recording::decode_cdr<gnc::GroundCommand>(m.data), m.writer_participant, ground::iso_utc(m.receive_time_ns));
     ++n.commands;
   });
   each(bus::kGroundAck, [&](const recording::Message& m) {

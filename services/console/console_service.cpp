@@ -10,6 +10,7 @@
 
 #include "bus/convert.hpp"
 #include "console/command_request.hpp"
+#include "ground_format/format.hpp"
 #include "console_restore.hpp"
 #include "runtime/service_options.hpp"
 
@@ -18,15 +19,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point origin) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count();
-}
-
-std::string utc_now() {
-  const std::time_t s = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&s, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 // 128 bits from the kernel's generator (std::random_device reads /dev/urandom or getrandom on Linux).
@@ -125,7 +117,9 @@ ConsoleService::ConsoleService(runtime::ServiceRuntime& rt, const config::IssCon
       bus::kGroundCommand,
       [this](const gnc::GroundCommand& c, const bus::fdds::SampleInfo& info) {
         const auto* auth = rt_.bus().peer_authentication();
-        model_.on_command(c, auth ? auth->name_of(info.sample_identity.writer_guid().guidPrefix) : std::string(), utc_now());
+        const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch());
+        model_.on_command(c, auth ? auth->name_of(info.sample_identity.writer_guid().guidPrefix) : std::string(),
+                          ground::iso_utc(now_ns.count()));
       },
       [](const bus::fdds::SampleInfo&) {}));
   keep(rt_.unjudged_reader<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>(

@@ -12,15 +12,6 @@
 namespace gnc::ground {
 namespace {
 
-std::string iso_utc(std::int64_t ns) {
-  const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000);
-  std::tm tm{};
-  gmtime_r(&s, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 nlohmann::json as_json(const CommandHistory& h) {
   return {{"command_id", h.command_id}, {"kind", h.kind}, {"sender", h.sender}, {"received_t_s", std::isnan(h.received_t_s) ? nlohmann::json() : nlohmann::json(h.received_t_s)},
           {"sent_utc", h.sends ? iso_utc(h.sent_receive_time_ns) : ""}, {"sends", h.sends}, {"command", h.command},

@@ -85,6 +85,7 @@ def wait_page(c, what, probe, timeout):
 
 def case_browser_frozen_sun(c):
     o = c.orbit
+    c.with_console = True
     w = c.watch()
     c.start_graph()
     w.wait_sim_time(5.0, 60)

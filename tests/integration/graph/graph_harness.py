@@ -177,12 +177,29 @@ class Case:
         self.seq = 0
         self.orbit = Orbit(self.repo)
         self.ground_security = []  # e.g. ["--insecure"] for a graph started with gnc-launch --insecure
+        self.with_console = False  # run the operator console too (default_graph)
 
     # --- launcher ---
-    def graph_with_planner_args(self, *args):
-        """A copy of default.json in the temp dir whose attitude planner gets extra arguments."""
+    def default_graph(self):
+        """deploy/graph/default.json as the case runs it: without the operator console unless the case sets
+        with_console. The console is an observer (nothing waits for it) that reads four per-tick streams: on the
+        2-core machine it roughly halved the lockstep rate of two graphs running side by side, so only the cases that
+        are about it (the console's own, the main job's scenario) carry its cost."""
         with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
             graph = json.load(f)
+        if not self.with_console:
+            graph["services"] = [s for s in graph["services"] if s["name"] != "console"]
+        return graph
+
+    def write_graph(self, graph, file_name):
+        path = os.path.join(self.tmp, file_name)
+        with open(path, "w") as f:
+            json.dump(graph, f)
+        return path
+
+    def graph_with_planner_args(self, *args):
+        """A copy of default.json in the temp dir whose attitude planner gets extra arguments."""
+        graph = self.default_graph()
         for svc in graph["services"]:
             if svc["name"] == "attitude-planner":
                 svc["args"] = list(svc.get("args", [])) + list(args)
@@ -197,8 +214,7 @@ class Case:
 
     def graph_with_ephemeris_args(self, options, file_name):
         """A copy of default.json in the temp dir whose ephemeris has these options (set or replaced)."""
-        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
-            graph = json.load(f)
+        graph = self.default_graph()
         for svc in graph["services"]:
             if svc["name"] == "ephemeris":
                 a = list(svc.get("args", []))
@@ -215,7 +231,7 @@ class Case:
 
     def start_graph(self, *extra, graph=None):
         argv = [os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
-                graph or os.path.join(self.repo, "deploy", "graph", "default.json"), "--domain", str(self.domain),
+                graph or self.write_graph(self.default_graph(), "default.json"), "--domain", str(self.domain),
                 "--bin-dir", self.bin_dir, "--log-dir", self.log_dir, "--pid-file", self.pid_file, "--quiet",
                 "--stop-timeout", "5", *extra]
         log(f"{self.name}: domain {self.domain}, temp dir {self.tmp}")

@@ -595,8 +595,10 @@ def case_scenario_default(c):
     """(h) The main job's scenario, deploy/scenarios/default.sh, run by the launcher as `./deploy/run.sh` does (on
     this case's domain, normal priority): it must end with exit 0 (both maneuvers COMPLETED, an actual CRITICAL
     alarm raised and acknowledged), and its summary must name the frozen-sun pitch's refusal-free acceptance, the
-    CRITICAL alarm with its worst value, and every alarm acknowledged."""
+    CRITICAL alarm with its worst value, and every alarm acknowledged. The graph is the shipped one, operator
+    console included: the scenario prints the console's address (with its token) first."""
     script = os.path.join(c.repo, "deploy", "scenarios", "default.sh")
+    c.with_console = True
     c.start_graph("--run-after", script)
     rc = c.launcher.wait(WATCHDOG_OVERRIDE_S["scenario_default"] - 30)
     scenario = read_text(os.path.join(c.log_dir, "scenario.log"))
@@ -608,6 +610,8 @@ def case_scenario_default(c):
           "the summary does not count the actual CRITICAL alarms")
     check("not acknowledged:" not in scenario, "the scenario left alarms unacknowledged")
     check("COMPLETED; propellant" in scenario, "the summary shows no completed maneuver with its propellant")
+    check(re.search(rf"operator console \(open it in a browser on this machine\): http://127\.0\.0\.1:{8000 + c.domain}/#token=[0-9a-f]{{32}}",
+                    scenario), "the scenario did not print the console's address with its token")
     c.assert_nothing_left()
 
 

@@ -324,9 +324,28 @@ class Case:
                 name = stat[stat.index("(") + 1:stat.rfind(")")]
                 fields = stat[stat.rfind(")") + 2:].split()
                 rows.append(f"{pid} {name} state {fields[0]} wchan {wchan} utime {fields[11]} stime {fields[12]} threads {fields[17]}")
+                rows += [f"    {t}" for t in self.busy_threads(pid)]
             except (OSError, ValueError, IndexError):
                 continue
         return rows
+
+    @staticmethod
+    def busy_threads(pid, min_ticks=500):
+        """The threads of `pid` that used more than min_ticks of CPU (5 s at 100 Hz): name, state, where it sleeps."""
+        out = []
+        for tid in sorted(os.listdir(f"/proc/{pid}/task")):
+            try:
+                with open(f"/proc/{pid}/task/{tid}/stat") as f:
+                    stat = f.read()
+                with open(f"/proc/{pid}/task/{tid}/wchan") as f:
+                    wchan = f.read().strip() or "-"
+            except OSError:
+                continue
+            fields = stat[stat.rfind(")") + 2:].split()
+            ticks = int(fields[11]) + int(fields[12])
+            if ticks >= min_ticks:
+                out.append(f"thread {tid} {stat[stat.index('(') + 1:stat.rfind(')')]} state {fields[0]} wchan {wchan} cpu ticks {ticks}")
+        return out
 
     def cleanup(self, failed):
         """Always runs: stop whatever is still running, SIGKILL what is left, keep the temp dir on failure."""

@@ -31,6 +31,7 @@ from graph_harness import check, log  # noqa: E402
 
 from selenium import webdriver  # noqa: E402
 from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common import utils as selenium_utils  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.support.ui import Select  # noqa: E402
 
@@ -59,13 +60,24 @@ def post(base, body, token=None):
         return e.code, json.loads(e.read())
 
 
+class LoopbackService(Service):
+    """chromedriver reached at 127.0.0.1: Selenium 4.8 says 'localhost', which a minimal root without /etc/hosts (a
+    debootstrapped Debian 12) cannot resolve -- seen there as "Can not connect to the Service"."""
+    @property
+    def service_url(self):
+        return f"http://127.0.0.1:{self.port}"
+
+    def is_connectable(self):
+        return selenium_utils.is_connectable(self.port, "127.0.0.1")
+
+
 def browser():
     opts = webdriver.ChromeOptions()
     for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1600,1500"):
         opts.add_argument(a)
     opts.binary_location = "/usr/bin/chromium"
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    return webdriver.Chrome(service=LoopbackService("/usr/bin/chromedriver"), options=opts)
 
 
 def shot(driver, name):

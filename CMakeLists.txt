@@ -29,6 +29,13 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 
+# The integration tests run on Debian's interpreter: deploy/install-deps.sh installs their modules (python3-selenium)
+# as Debian packages, which a python3 earlier on PATH (pyenv, a venv) would not see.
+find_program(GNC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GNC_PYTHON)
+  find_program(GNC_PYTHON NAMES python3 REQUIRED)
+endif()
+
 # Where executables land, so tests and the launcher find them in one place.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(GNC_CONFIG_DIR ${PROJECT_SOURCE_DIR}/deploy/config)

@@ -225,29 +225,33 @@ inline std::set<std::string> readers_to_wait_for(const Bus& bus, std::set<std::s
 }
 
 // Waits until every one of `services`, and of `observers` on the domain (readers_to_wait_for, re-evaluated as peers
-// are discovered), has a reader matched to `writer`; or until the number of matched readers has not changed for
-// `stable_for` (a reader that does not come: a service is down); or at most `bound`. Returns whether all matched. For
-// a writer of volatile samples read by several participants, each matching on its own handshake: written too
-// early, a sample is lost for the reader that had not matched yet.
+// are discovered), has a reader matched to `writer`, and the set of participants to wait for has not changed for
+// `settle` (a new participant discovers its peers one by one: under load an observer's announcement can come after
+// every service has matched, and a volatile sample written then is missing from the recording); or until the number
+// of matched readers has not changed for `stable_for` (a reader that does not come: a service is down); or at most
+// `bound`. Returns whether all matched. For a writer of volatile samples read by several participants, each matching
+// on its own handshake: written too early, a sample is lost for the reader that had not matched yet.
 template <typename W>
 bool wait_for_named_readers(const Bus& bus, const W& writer, const std::set<std::string>& services,
                             const std::set<std::string>& observers, std::chrono::milliseconds stable_for,
-                            std::chrono::milliseconds bound) {
-  const auto all = [&] {
-    const auto wanted = readers_to_wait_for(bus, services, observers);
-    return readers_matched(bus, writer, wanted, wanted.size());
-  };
-  const auto start = std::chrono::steady_clock::now();
-  auto stable_since = start;
+                            std::chrono::milliseconds bound, std::chrono::milliseconds settle = std::chrono::milliseconds(250)) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto wanted = readers_to_wait_for(bus, services, observers);
+  auto wanted_since = start, stable_since = start;
   int matched = writer.matched();
-  while (!all() && std::chrono::steady_clock::now() - stable_since < stable_for && std::chrono::steady_clock::now() - start < bound) {
+  for (;;) {
+    const auto now = Clock::now();
+    if (auto w = readers_to_wait_for(bus, services, observers); w != wanted) wanted = std::move(w), wanted_since = now;
+    const bool all = readers_matched(bus, writer, wanted, wanted.size());
+    if (all && now - wanted_since >= settle) return true;
+    if ((!all && now - stable_since >= stable_for) || now - start >= bound) return all;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (writer.matched() != matched) {
       matched = writer.matched();
-      stable_since = std::chrono::steady_clock::now();
+      stable_since = Clock::now();
     }
   }
-  return all();
 }
 
 // An opaque 64-bit key of a writer (FNV-1a of the 16 bytes of its GUID, as a publication handle carries it): what

@@ -12,7 +12,7 @@ HealthReporter::HealthReporter(bus::Bus& bus, std::string service)
 void HealthReporter::update(const std::string& state, double last_tick_t_s, const HealthCounters& c,
                             const std::string& detail, bool force) {
   const auto now = std::chrono::steady_clock::now();
-  if (!force && now - last_ < std::chrono::seconds(1)) return;
+  if (!force && now - last_ < period_) return;
   last_ = now;
   gnc::ServiceHealth h;
   h.service(bus::bounded(service_, 32, "service"));
@@ -34,8 +34,7 @@ void HealthReporter::update(const std::string& state, double last_tick_t_s, cons
   h.samples_refused(c.samples_refused);
   h.peers_refused(c.peers_refused);
   std::vector<gnc::SampleRefusals> refusals;
-  for (const auto& r : c.refusals) {
-    if (refusals.size() == gnc::MAX_REFUSAL_KINDS) break;
+  for (const auto& r : fit_refusals(c.refusals, gnc::MAX_REFUSAL_KINDS)) {
     gnc::SampleRefusals w;
     w.topic(r.topic.substr(0, 32));
     w.reason(r.reason.substr(0, 48));

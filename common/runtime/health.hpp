@@ -32,10 +32,11 @@ struct HealthCounters {
 class HealthReporter {
  public:
   HealthReporter(bus::Bus& bus, std::string service);
-  // Publishes when a second of wall time has passed since the last report (or `force`).
+  // Publishes when `period` (1 s unless set) of wall time has passed since the last report (or `force`).
   void update(const std::string& state, double last_tick_t_s, const HealthCounters& counters, const std::string& detail,
               bool force = false);
   void assert_liveliness() { writer_.assert_liveliness(); }
+  void set_period(std::chrono::milliseconds period) { period_ = period; }
   std::size_t instances() const { return writer_.instances(); }
 
  private:
@@ -44,6 +45,7 @@ class HealthReporter {
   bool insecure_;
   std::uint64_t seq_ = 0;
   std::chrono::steady_clock::time_point last_{};
+  std::chrono::milliseconds period_{1000};
 };
 
 }  // namespace gnc::runtime

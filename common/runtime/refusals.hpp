@@ -32,4 +32,9 @@ class RefusalCounts {
   std::uint64_t total_ = 0;
 };
 
+// At most `max_rows` of `rows` (most frequent first) for a bounded message: the most frequent pairs as they are, and
+// the rest folded into one "other reasons" row per topic, so that every topic's total stays exact (a reader of the
+// health sums a topic's rows). Needs max_rows >= the number of distinct topics.
+std::vector<RefusalCount> fit_refusals(const std::vector<RefusalCount>& rows, std::size_t max_rows);
+
 }  // namespace gnc::runtime

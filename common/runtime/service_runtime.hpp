@@ -166,6 +166,9 @@ class ServiceRuntime {
   // Publishes one ack lifecycle state at the current sim time.
   void ack(const std::string& command_id, gnc::AckState state, const std::string& reason = "");
 
+  // How often system/health is published (1 s unless set): the recorder's progress paces the lockstep clock.
+  void set_health_period(std::chrono::milliseconds period) { health_->set_period(period); }
+
   // Sim time for logs, acks and health.
   void set_sim_time(double t_s) { t_s_ = t_s; log_.set_sim_time(t_s); }
   double sim_time() const { return t_s_; }

@@ -90,6 +90,13 @@ Topology load_topology(const std::string& path) {
       if (!l.is_object()) throw TopologyError(where + ".lockstep: must be an object");
       pt.lockstep_required = name_list(l.value("required", json::array()), where + ".lockstep.required");
       pt.lockstep_optional = name_list(l.value("optional", json::array()), where + ".lockstep.optional");
+      const auto paced = l.value("paced_by", json::object());
+      if (!paced.is_object()) throw TopologyError(where + ".lockstep.paced_by: must be an object {observer: ticks}");
+      for (const auto& [observer, ticks] : paced.items()) {
+        if (!ticks.is_number_unsigned() || ticks.get<std::uint64_t>() == 0)
+          throw TopologyError(where + ".lockstep.paced_by." + observer + ": must be a positive number of ticks");
+        pt.lockstep_paced_by[observer] = ticks.get<std::uint64_t>();
+      }
     }
     t.participants.emplace(name, std::move(pt));
   }
@@ -104,6 +111,15 @@ Topology load_topology(const std::string& path) {
     if (t.replay_domain_min > t.replay_domain_max || t.replay_domain_min < 0 || t.replay_domain_max > 200)
       throw TopologyError(where + ": min <= max within [0, 200] required");
   }
+  for (const auto& [name, p] : t.participants)
+    for (const auto& [observer, _] : p.lockstep_paced_by) {
+      const auto it = t.participants.find(observer);
+      if (it == t.participants.end() || !it->second.observer || !it->second.writes.count("system/health"))
+        throw TopologyError(path + ": participants." + name + ".lockstep.paced_by names '" + observer +
+                            "', not an observer writing system/health");
+      if (!p.reads.count("system/health"))
+        throw TopologyError(path + ": participants." + name + ".lockstep.paced_by needs it to read system/health");
+    }
   for (const auto& [name, p] : t.participants)
     for (const auto* peers : {&p.lockstep_required, &p.lockstep_optional})
       for (const auto& peer : *peers)

@@ -2,6 +2,7 @@
 // The one place that says who talks to whom: deploy/graph/topology.json. Services check every endpoint they
 // create against their entry (ServiceRuntime), tests check the docs against it, the security permissions are
 // generated from it.
+#include <cstdint>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -19,6 +20,9 @@ struct ParticipantTopology {
   std::set<std::string> writes;
   std::vector<std::string> lockstep_required;  // clock master only: peers every tick waits for
   std::vector<std::string> lockstep_optional;  // waited for while alive and synced
+  // Observers the clock may not outrun by more than this many ticks (key lockstep.paced_by: the flight recorder,
+  // whose progress is the sim time on its health): waited for while alive, like an optional peer.
+  std::map<std::string, std::uint64_t> lockstep_paced_by;
   // Reads without answering anything (the recorder): no writer waits for it, no command is acked by it.
   bool observer = false;
 };

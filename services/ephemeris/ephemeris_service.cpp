@@ -25,6 +25,12 @@ EphemerisService::EphemerisService(runtime::ServiceRuntime& rt, const config::Is
   for (const auto& name : lockstep.lockstep_optional)
     barrier_.add_peer(name, lockstep::PeerRole::kOptional,
                       pipeline + (name == "gnc-thermal-monitor" ? static_cast<std::uint64_t>(options_.thermal_lag_ticks) : 0));
+  // The observers that pace the clock (the recorder): optional peers whose answer is the sim time of their health.
+  for (const auto& [name, lag] : lockstep.lockstep_paced_by) barrier_.add_peer(name, lockstep::PeerRole::kOptional, pipeline + lag);
+  if (!lockstep.lockstep_paced_by.empty())
+    pacing_reader_ = rt_.unjudged_reader<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>(
+        bus::kSystemHealth, [this](const gnc::ServiceHealth& h, const bus::fdds::SampleInfo& info) { on_pacing_health(h, info); },
+        [](const bus::fdds::SampleInfo&) {}, 0, [this](const bus::LivelinessChange& c) { on_pacing_liveliness(c); });
   if (const auto& saved = rt_.restored_state()) {
     const auto last = saved->at("last_published_tick");
     if (!last.is_null()) barrier_.resume_after(last.get<std::uint64_t>());
@@ -94,6 +100,34 @@ void EphemerisService::on_liveliness(const std::string& peer, const bus::Livelin
   publish_ready_ticks();
 }
 
+void EphemerisService::on_pacing_health(const gnc::ServiceHealth& h, const bus::fdds::SampleInfo& info) {
+  const std::string name = h.service().to_string();
+  if (!rt_.topology().lockstep_paced_by.contains(name)) return;
+  // Only the observer itself speaks for its progress (secured: by its authenticated name).
+  if (const auto* auth = rt_.bus().peer_authentication(); auth && auth->name_of(info.sample_identity.writer_guid().guidPrefix) != name)
+    return;
+  const auto key = bus::writer_key(info.publication_handle);
+  if (auto& known = pacing_writer_[name]; known != key) {
+    known = key;  // a new process (a restart): synced again by its first answer
+    barrier_.on_liveliness(name, 1, 1);
+  }
+  const double t = h.last_tick_t_s();
+  if (h.header().stamp().tick() == 0 || !std::isfinite(t) || t < 0.0) return;  // not recording the clock yet
+  barrier_.on_answer(name, static_cast<std::uint64_t>(std::llround(t * options_.rate_hz)));
+  publish_ready_ticks();
+}
+
+void EphemerisService::on_pacing_liveliness(const bus::LivelinessChange& change) {
+  if (change.alive_count_change >= 0) return;
+  for (auto& [name, key] : pacing_writer_)
+    if (key != 0 && key == change.last_writer_key) {
+      key = 0;
+      barrier_.on_liveliness(name, 0, -1);
+      rt_.log().warn(name + " lost liveliness: the clock no longer waits for its progress");
+    }
+  publish_ready_ticks();
+}
+
 void EphemerisService::publish_tick() {
   if (holding_for_lost_) rt_.log().info("lockstep: the required peer answered again; clock released");
   holding_for_lost_ = false;
@@ -140,7 +174,7 @@ void EphemerisService::tick_loop() {
   }
 }
 
-bool EphemerisService::start_readers_matched() const {
+bool EphemerisService::start_readers_matched() {
   if (options_.wait_for_readers <= 0) return true;
   if (state_writer_->matched() < options_.wait_for_readers) return false;
   // Secured, the lockstep peers themselves must have matched: a reader of another participant (the recorder, which
@@ -152,6 +186,16 @@ bool EphemerisService::start_readers_matched() const {
   // The observers (recorder, console) only once they are on the bus: the launcher starts the recorder first so that
   // tick 0 is recorded, and an observer that is not running (a console that could not bind its port) must not
   // keep the clock from starting.
+  if (!rt_.bus().peer_authentication()) {
+    // Insecure, nobody can be told apart and an observer may or may not run: the lockstep peers' count, then one
+    // second without a new reader (an observer the launcher started first has matched by then).
+    const auto count = std::max(static_cast<std::size_t>(options_.wait_for_readers), names.size());
+    const int matched = state_writer_->matched();
+    const auto now = std::chrono::steady_clock::now();
+    if (matched != start_matched_) start_matched_ = matched, start_matched_since_ = now;
+    const bool settled = !options_.wait_for_observers || now - start_matched_since_ >= std::chrono::seconds(1);
+    return static_cast<std::size_t>(matched) >= count && settled;
+  }
   if (options_.wait_for_observers) names = bus::readers_to_wait_for(rt_.bus(), names, rt_.observers_of(std::string(bus::kEphemerisState.name)));
   const auto count = std::max(static_cast<std::size_t>(options_.wait_for_readers), names.size());
   return bus::readers_matched(rt_.bus(), *state_writer_, names, count);

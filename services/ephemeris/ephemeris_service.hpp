@@ -5,8 +5,10 @@
 // published (its checkpoint), never backwards.
 //
 // Topics: out ephemeris/state, ground/ack, system/health; in attitude/state, thermal/status,
-// attitude/command (lockstep bookkeeping), ground/command (time-scale).
+// attitude/command (lockstep bookkeeping), ground/command (time-scale), system/health (the progress of the
+// observers that pace the clock: the recorder).
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +19,7 @@
 #include "gnc_attitudePubSubTypes.h"
 #include "gnc_ephemerisPubSubTypes.h"
 #include "gnc_groundPubSubTypes.h"
+#include "gnc_healthPubSubTypes.h"
 #include "gnc_thermalPubSubTypes.h"
 #include "lockstep/lockstep_barrier.hpp"
 #include "runtime/service_runtime.hpp"
@@ -52,10 +55,12 @@ class EphemerisService {
 
  private:
   // Whether the ephemeris/state readers to wait for before tick 0 have matched (see run()).
-  bool start_readers_matched() const;
+  bool start_readers_matched();
   void on_ground_command(const gnc::GroundCommand& command);
   void on_answer(const std::string& peer, std::uint64_t tick);
   void on_liveliness(const std::string& peer, const bus::LivelinessChange& change);
+  void on_pacing_health(const gnc::ServiceHealth& health, const bus::fdds::SampleInfo& info);
+  void on_pacing_liveliness(const bus::LivelinessChange& change);
   bool finished() const;
   void publish_tick();
   void publish_ready_ticks();
@@ -70,11 +75,15 @@ class EphemerisService {
   std::unique_ptr<bus::Reader<gnc::AttitudeState, gnc::AttitudeStatePubSubType>> attitude_reader_;
   std::unique_ptr<bus::Reader<gnc::ThermalStatus, gnc::ThermalStatusPubSubType>> thermal_reader_;
   std::unique_ptr<bus::Reader<gnc::AttitudeCommand, gnc::AttitudeCommandPubSubType>> command_reader_;
+  std::unique_ptr<bus::Reader<gnc::ServiceHealth, gnc::ServiceHealthPubSubType>> pacing_reader_;
+  std::map<std::string, std::uint64_t> pacing_writer_;  // the health writer of each pacing observer (0: none)
 
   lockstep::LockstepBarrier barrier_;
   bool clock_running_ = false;
   bool holding_for_lost_ = false;  // a required peer is LOST: the clock waits for its restart, no timeout
   std::chrono::steady_clock::time_point next_paced_{};
+  int start_matched_ = -1;                                 // insecure start: readers matched, and since when
+  std::chrono::steady_clock::time_point start_matched_since_{};
   std::optional<ephem::OrbitEvents> events_cache_;
   std::uint64_t seq_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "flight_recorder.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "bus/cdr_codec.hpp"
@@ -121,6 +122,12 @@ void FlightRecorder::store(recording::Message&& m, bool count_gaps) {
   }
   ++recorded_;
   ++rt_.counters().samples_in;
+  // The clock's own ticks (secured: by its authenticated name, not a forger's; insecure nobody can be told apart).
+  if (m.topic == bus::kEphemerisState.name && (m.writer_participant == "gnc-ephemeris" || rt_.bus().insecure()) &&
+      std::isfinite(m.sim_time_s) && m.sim_time_s >= 0.0) {
+    stored_clock_t_s_ = m.sim_time_s;
+    ++stored_clock_ticks_;
+  }
 }
 
 void FlightRecorder::commit() {
@@ -138,6 +145,10 @@ void FlightRecorder::commit() {
   }
   file_.commit();
   last_commit_ = std::chrono::steady_clock::now();
+  if (stored_clock_t_s_) {
+    rt_.set_sim_time(*stored_clock_t_s_);
+    rt_.counters().ticks = stored_clock_ticks_;
+  }
 }
 
 std::string FlightRecorder::detail() const {
@@ -150,6 +161,7 @@ std::string FlightRecorder::detail() const {
 }
 
 int FlightRecorder::run() {
+  rt_.set_health_period(options_.commit_period);
   runtime::ServiceRuntime::Loop loop;
   loop.after_events = [this] {
     if (std::chrono::steady_clock::now() - last_commit_ >= options_.commit_period) commit();

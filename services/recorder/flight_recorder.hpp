@@ -8,11 +8,15 @@
 // Topics: in every topic of the topology; out system/health.
 // Samples go from the DDS threads to the logic thread as they arrive; the logic thread encodes and stores them and
 // commits every 200 ms, so a kill -9 loses at most the last 200 ms (the recorder restarted with --append continues
-// the same file, skipping what its writers resend from their history).
+// the same file, skipping what its writers resend from their history). After each commit its health (5 Hz) carries
+// the sim time of the clock's newest committed tick: in lockstep the clock waits when it is that many ticks ahead
+// (deploy/graph/topology.json, lockstep.paced_by), so a recorder slower than the graph slows the graph instead of
+// losing samples.
 #include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +57,10 @@ class FlightRecorder {
   std::map<std::string, std::uint64_t> last_sequence_;  // by writer GUID
   std::uint64_t recorded_ = 0, missed_ = 0, resent_skipped_ = 0, gap_reports_ = 0;
   std::uint64_t committed_missed_ = 0, unstored_ = 0, committed_unstored_ = 0, before_start_ = 0, committed_before_start_ = 0;
+  // The clock's newest sample stored, and the newest committed: the sim time on health is the committed one, which
+  // the lockstep clock may not outrun by more than the topology's lockstep.paced_by ticks.
+  std::optional<double> stored_clock_t_s_;
+  std::uint64_t stored_clock_ticks_ = 0;
   std::chrono::steady_clock::time_point last_commit_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };

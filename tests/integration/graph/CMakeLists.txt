@@ -3,7 +3,7 @@
 # tells ctest -j that each one keeps about two cores busy (a lockstep graph runs as fast as it can).
 foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_reject_abort tcopm scenario_default)
   add_test(NAME graph.${case}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_graph.py ${case}
+           COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_graph.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(graph.${case} PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
 endforeach()
@@ -21,33 +21,33 @@ foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuato
              stop_actuator stop_planner stop_ephemeris stop_thermal hang_actuator hang_planner thermal_kill_alarm
              kill_planner_while_planning)
   add_test(NAME faults.${case}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
+           COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 310 PROCESSORS 2)
 endforeach()
 # The same kills during an OPM flight: 93 min of sim time to orbit noon, the solve, 93 min of flight (WATCHDOG_OPM_S)
 foreach(case opm_kill_planner opm_kill_actuator)
   add_test(NAME faults.${case}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
+           COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)
 endforeach()
 # Memory flat over a long run with a command every simulated 10 min (2 h and 24 h of sim time). The 2-h one runs in
 # the suite (~85 s wall); the 24-h one carries the label "soak", excluded from the default test preset (ctest -L soak).
-add_test(NAME faults.soak_2h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_2h
+add_test(NAME faults.soak_2h COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_2h
                                      --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults.soak_2h PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
-add_test(NAME faults.soak_24h COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_24h
+add_test(NAME faults.soak_24h COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py soak_24h
                                       --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults.soak_24h PROPERTIES LABELS soak TIMEOUT 43200 PROCESSORS 2)
 # Pipelined lockstep flies the same run as strict lockstep (test_lockstep.py): the graph twice, ~1 min wall each.
 add_test(NAME lockstep.pipeline_same_run
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lockstep.py pipeline_same_run
+         COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_lockstep.py pipeline_same_run
                  --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(lockstep.pipeline_same_run PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
 # The flight recorder in the real graph (test_recorder.py): a 40-min frozen-sun flight recorded, exported and
 # re-screened offline against the live alarm; then a kill -9 of the recorder mid-run (~2 min wall).
 add_test(NAME recorder.record_export
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py record_export
+         COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py record_export
                  --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(recorder.record_export PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)

@@ -639,6 +639,11 @@ def run_case(cases, watchdog_s, doc):
     try:
         cases[args.case](c)
         failed = False
+    except BaseException as e:
+        # The reason first, before the dumps of the cleanup: a CI excerpt of a long output keeps its beginning.
+        sys.stderr.write(f"[{time.strftime('%H:%M:%S')}] {args.case}: FAILED: {type(e).__name__}: {str(e)[:800]}\n")
+        sys.stderr.flush()
+        raise
     finally:
         signal.alarm(0)
         c.cleanup(failed)

@@ -2,6 +2,6 @@
 # no test starts services.
 foreach(case typo empty usage options offline)
   add_test(NAME ground_cli.${case}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ground_cli.py ${case} --bin-dir $<TARGET_FILE_DIR:gnc-ground>)
+           COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_ground_cli.py ${case} --bin-dir $<TARGET_FILE_DIR:gnc-ground>)
   set_tests_properties(ground_cli.${case} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()

@@ -53,6 +53,7 @@ import re
 import signal
 import sqlite3
 import time
+import urllib.request
 import subprocess
 import sys
 import tempfile
@@ -261,12 +262,14 @@ def case_insecure(c):
     c.stop_graph()
 
 
-# The services that read each forged topic (deploy/graph/topology.json): each must count every forged sample.
+# Who reads each forged topic (deploy/graph/topology.json) and must count every forged sample: the services and the
+# operator console, which judges what it shows. Not the flight recorder: it keeps every sample unjudged (checked on
+# the recording below), nor the ground tool, which the graph does not run.
 def readers_of(repo, topic):
     with open(os.path.join(repo, "deploy", "graph", "topology.json")) as f:
         topo = json.load(f)
     return sorted(name for name, p in topo["participants"].items()
-                  if topic in p["reads"] and name != "gnc-ground" and not p.get("observer", False))
+                  if topic in p["reads"] and name not in ("gnc-ground", "gnc-record"))
 
 
 def refusals_by_topic(health):
@@ -287,6 +290,7 @@ def case_fuzz(c):
     subprocess.run([os.path.join(c.repo, "deploy", "security", "make-pki.sh"), pki], check=True, capture_output=True,
                    env=env, timeout=180)
     c.env["GNC_PKI_DIR"] = pki          # the launcher, every service, gnc-ground and the forger use the test PKI
+    c.with_console = True               # the operator's view is attacked too (--with-observers waits for it)
     w = c.watch()
     pids0 = c.start_graph()
     w.wait_sim_time(20.0, 90)
@@ -295,6 +299,7 @@ def case_fuzz(c):
     base = refusals_by_topic(c.health_samples())
     g.check(all(not v for v in base.values()), f"samples were refused before the forger started: {base}")
     gaps0 = sum("unanswered" in l for l in c.service_log("ephemeris").splitlines())
+    t_fuzz = w.events("attitude")[-1]["t_s"]
 
     t0 = time.monotonic()
     p = subprocess.run([forger, "samples", *dom, "--count", str(count), "--rate-hz", "5000", "--with-observers"], capture_output=True,
@@ -356,6 +361,14 @@ def case_fuzz(c):
     g.check(worst <= 0.5, f"the vehicle left its hold during the fuzz: tracking error {worst:.3f} deg")
     rc, out = c.command(w, ["hold", "--wait"], c.new_id("hold"), timeout_s=60)
     g.check(rc == 0, f"the operator's hold after the fuzz exited {rc}: {out}")
+    # ...and the console shows the bus as the services saw it: no forged value reached the view.
+    with open(os.path.join(c.log_dir, "state", "console.url")) as f:
+        base = f.read().strip().split("#token=")[0]
+    view = json.loads(urllib.request.urlopen(base + "api/state", timeout=10).read(),
+                      parse_constant=lambda name: g.check(False, f"the console's view holds {name}"))
+    g.log(f"console after the fuzz: sim t {view['sim']['t_s']:.1f} s, attitude {view.get('attitude')}")
+    bus_t = w.events("attitude")[-1]["t_s"]   # the forged times were NaN, negative, or 1e6 s off their tick
+    g.check(t_fuzz <= view["sim"]["t_s"] <= bus_t + 600, f"the console shows t={view['sim']['t_s']} s, the bus is at {bus_t} s")
     c.stop_graph()
 
     # The flight recorder judges nothing: it kept every forged sample, under the participant that sent it.

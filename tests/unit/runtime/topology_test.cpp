@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <tuple>
+#include <vector>
 
 namespace gnc::runtime {
 namespace {
@@ -111,6 +114,30 @@ TEST(Topology, LockstepPeerMustBeAParticipant) {
   const auto path = write_file(R"({"topics": {}, "participants": {"clock": {"lockstep": {"required": ["ghost"]}}}})");
   EXPECT_THROW(load_topology(path), TopologyError);
   std::filesystem::remove(path);
+}
+
+TEST(Topology, PacingObserverMustBeAnObserverWritingHealthAndTheClockMustReadIt) {
+  const auto text = [](const std::string& clock_reads, const std::string& paced_by, bool observer) {
+    return R"({"topics": {"system/health": {}}, "participants": {"clock": {"reads": [)" + clock_reads +
+           R"(], "lockstep": {"paced_by": )" + paced_by + R"(}}, "rec": {"writes": ["system/health"], "observer": )" +
+           (observer ? "true" : "false") + "}}}";
+  };
+  const auto good = write_file(text(R"("system/health")", R"({"rec": 1000})", true));
+  EXPECT_EQ(load_topology(good).of("clock").lockstep_paced_by, (std::map<std::string, std::uint64_t>{{"rec", 1000}}));
+  std::filesystem::remove(good);
+  for (const auto& [reads, paced_by, observer] :
+       std::vector<std::tuple<std::string, std::string, bool>>{{R"("system/health")", R"({"rec": 1000})", false},
+                                                               {"", R"({"rec": 1000})", true},
+                                                               {R"("system/health")", R"({"rec": 0})", true},
+                                                               {R"("system/health")", R"({"rec": -5})", true},
+                                                               {R"("system/health")", R"({"ghost": 10})", true},
+                                                               {R"("system/health")", R"(["rec"])", true}}) {
+    const auto bad = write_file(text(reads, paced_by, observer));
+    EXPECT_THROW(load_topology(bad), TopologyError) << reads << " " << paced_by << " observer " << observer;
+    std::filesystem::remove(bad);
+  }
+  // The repository's clock is paced by the flight recorder.
+  EXPECT_EQ(load_topology(default_topology_path()).of("gnc-ephemeris").lockstep_paced_by.count("gnc-record"), 1u);
 }
 
 TEST(Topology, UnknownKeyAndBadJsonAreErrors) {

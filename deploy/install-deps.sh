@@ -27,6 +27,14 @@ packages=(
   cyclonedds-tools
 )
 
+# A debootstrapped root has no /etc/hosts, so "localhost" does not resolve there -- and chromedriver reaches the
+# browser it starts at localhost (console.browser_frozen_sun: "session not created"). An installed Debian has the
+# two standard lines; add them only where the name does not resolve at all.
+if ! getent hosts localhost >/dev/null 2>&1 && [[ "$(id -u)" == 0 ]]; then
+  printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' >> /etc/hosts
+  echo "install-deps.sh: localhost did not resolve; added it to /etc/hosts" >&2
+fi
+
 missing=()
 for pkg in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)

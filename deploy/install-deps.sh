@@ -23,6 +23,8 @@ packages=(
   libcpp-httplib-dev libjs-chart.js chromium chromium-driver python3-selenium
   # tools used by the launcher, tests and docs generation
   python3 procps psmisc gnuplot-nox openssl
+  # the stacks of a failed graph test's spinning threads (tests/integration/support/process_probe.py)
+  gdb
   # a foreign DDS implementation for security.outsiders (Cyclone DDS's ddsperf, no credentials)
   cyclonedds-tools
 )

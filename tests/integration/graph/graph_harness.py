@@ -29,6 +29,7 @@ import uuid
 SUPPORT_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "support")
 sys.path.insert(0, SUPPORT_DIR)
 import launcher_run  # noqa: E402  (tests/integration/support, shared with the launcher tests)
+import process_probe  # noqa: E402  (what the processes of a failed case were doing)
 
 # One DDS domain per case, so that cases can run in parallel with each other and with other tests.
 DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_restart": 44, "opm": 55,
@@ -352,6 +353,10 @@ class Case:
         if failed:
             for row in self.process_snapshot():
                 log(f"{self.name}: at the failure: {row}")
+            try:
+                process_probe.describe_spinning(marked_processes(self.marker), self.tmp, lambda m: log(f"{self.name}: {m}"))
+            except Exception as e:  # the probe must never hide the failure it describes
+                log(f"{self.name}: the process probe failed: {e!r}")
         for w in self.watches:
             w.stop()
         for p in self.children:

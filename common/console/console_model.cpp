@@ -255,7 +255,7 @@ json ConsoleModel::maneuver_json() const {
   }
   const double now = ephemeris_ ? ephemeris_->header().stamp().t_s() : 0.0;
   const double duration = plan_->duration_s();
-  const double elapsed = duration > 0.0 ? std::clamp(now - plan_->start_t_s(), 0.0, duration) : 0.0;
+  const auto progress = ground::maneuver_progress(now, plan_->start_t_s(), duration);
   json used = nullptr;
   if (attitude_ && propellant_at_start_kg_ && now >= plan_->start_t_s()) used = attitude_->propellant_kg() - *propellant_at_start_kg_;
   return {{"id", id},
@@ -265,9 +265,9 @@ json ConsoleModel::maneuver_json() const {
           {"phase", phase},
           {"start_t_s", plan_->start_t_s()},
           {"duration_s", duration},
-          {"elapsed_s", elapsed},
-          {"remaining_s", duration - elapsed},
-          {"percent", duration > 0.0 ? 100.0 * elapsed / duration : 0.0},
+          {"elapsed_s", progress.elapsed_s},
+          {"remaining_s", progress.remaining_s},
+          {"percent", progress.percent},
           {"propellant_used_kg", used},
           {"propellant_predicted_kg", plan_->predicted_propellant_kg()},
           {"screening", text(plan_->screening())},

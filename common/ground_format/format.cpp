@@ -261,15 +261,21 @@ std::string line(const gnc::ServiceHealth& h) {
          (text(h.detail()).empty() ? "" : "  " + text(h.detail()));
 }
 
+ManeuverProgress maneuver_progress(double t_s, double start_t_s, double duration_s) {
+  if (!(duration_s > 0.0)) return {};
+  const double elapsed_s = std::clamp(t_s - start_t_s, 0.0, duration_s);
+  return {elapsed_s, duration_s - elapsed_s, 100.0 * elapsed_s / duration_s};
+}
+
 nlohmann::json progress_json(const gnc::AttitudeState& s, const gnc::ManeuverPlan& p, double propellant0_kg) {
   const double t = s.header().stamp().t_s();
-  const double elapsed_s = std::clamp(t - p.start_t_s(), 0.0, p.duration_s());
+  const auto progress = maneuver_progress(t, p.start_t_s(), p.duration_s());
   return {{"event", "progress"},
           {"t_s", t},
           {"command_id", text(s.command_id())},
-          {"percent", 100.0 * elapsed_s / p.duration_s()},
-          {"elapsed_min", elapsed_s / 60.0},
-          {"remaining_min", (p.duration_s() - elapsed_s) / 60.0},
+          {"percent", progress.percent},
+          {"elapsed_min", progress.elapsed_s / 60.0},
+          {"remaining_min", progress.remaining_s / 60.0},
           {"attitude_error_deg", s.attitude_error_deg()},
           {"propellant_used_kg", s.propellant_kg() - propellant0_kg},
           {"predicted_propellant_kg", p.predicted_propellant_kg()}};

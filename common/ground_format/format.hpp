@@ -21,6 +21,14 @@ const char* alarm_state_name(gnc::AlarmState state);
 const char* alarm_kind_name(gnc::AlarmKind kind);
 // A maneuver in flight against its plan: percent, elapsed and remaining sim minutes, attitude error, propellant
 // used against the plan's prediction.
+// How far a maneuver of `duration_s` starting at `start_t_s` is at sim time `t_s` (clamped to the maneuver; 0 %
+// for a duration that is not positive): the one rule of the watch's progress lines and the console.
+struct ManeuverProgress {
+  double elapsed_s = 0.0;
+  double remaining_s = 0.0;
+  double percent = 0.0;
+};
+ManeuverProgress maneuver_progress(double t_s, double start_t_s, double duration_s);
 nlohmann::json progress_json(const gnc::AttitudeState& state, const gnc::ManeuverPlan& plan, double propellant_at_start_kg);
 std::string progress_line(const gnc::AttitudeState& state, const gnc::ManeuverPlan& plan, double propellant_at_start_kg);
 const char* alarm_severity_name(gnc::AlarmSeverity severity);

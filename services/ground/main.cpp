@@ -288,6 +288,204 @@ int run_listing(const Common& c, bool plans, double listen_s) {
   return 0;
 }
 
+// The values the subcommands fill, and which subcommand was given.
+struct CommandArgs {
+  std::string id, to, from, algorithm = "eigenaxis", start = "now", attitude, alarm_id;
+  double duration_min = 93.0, scale = 0.0;
+  bool wait = false, ack_all = false, accept_ssv = false;
+};
+
+struct ViewArgs {
+  WatchOptions watch;
+  double listen_s = 2.0;
+  ground::EchoOptions echo;
+  ground::TopicsOptions topics;
+  ground::HistoryOptions history;
+  ground::RendezvousOptions rendezvous;
+};
+
+struct Subcommands {
+  CLI::App *maneuver = nullptr, *hold = nullptr, *abort = nullptr, *ack = nullptr, *time_scale = nullptr;
+  CLI::App *watch = nullptr, *plans = nullptr, *alarms = nullptr, *echo = nullptr, *topics = nullptr, *history = nullptr,
+           *rendezvous = nullptr;
+  bool waits_for_no_ack() const { return *watch || *plans || *alarms || *echo || *history || *topics; }
+};
+
+// The common options are accepted after the subcommand name as well; --timeout-s only where acks are waited for.
+void add_common(CLI::App* sub, Common& c) {
+  sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200));
+  sub->add_flag("--json", c.json, "One JSON object per line");
+}
+
+void add_timeout(CLI::App* sub, Common& c) {
+  sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
+}
+
+// CLI11 would read '' as 0 (lockstep): a time scale must be written out, finite, and one the clock takes.
+std::string check_time_scale(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return "time scale '" + text + "' is not a finite number";
+  if (!(v == 0.0 || (v >= 0.01 && v <= 10000.0))) return "time scale must be 0 (lockstep) or within [0.01, 10000]";
+  return "";
+}
+
+void add_command_subcommands(CLI::App& app, Common& c, CommandArgs& a, Subcommands& s) {
+  s.maneuver = app.add_subcommand("maneuver", "Plan and fly a maneuver");
+  add_common(s.maneuver, c);
+  s.maneuver->add_option("--to", a.to, "Target attitude: +XVV, -XVV or ypr:Y,P,R")->required();
+  s.maneuver->add_option("--from", a.from, "Initial attitude (default: the current one)");
+  s.maneuver->add_option("--algorithm", a.algorithm, "eigenaxis | opm | tcopm")->capture_default_str();
+  s.maneuver->add_option("--duration-min", a.duration_min, "Maneuver duration, minutes")->capture_default_str();
+  s.maneuver->add_option("--start", a.start, "now | orbit-noon | t=S (sim seconds)")->capture_default_str();
+  s.maneuver->add_flag("--wait", a.wait,
+                       "Wait for COMPLETED (exit 0; 4 if actual SSV alarms were raised during it) or REJECTED/FAILED/ABORTED "
+                       "(exit 1), with a progress line every tenth of the maneuver");
+  s.maneuver->add_flag("--accept-ssv", a.accept_ssv, "Fly the plan even if its screening predicts an SSV (otherwise REJECTED)");
+  add_timeout(s.maneuver, c);
+  s.maneuver->add_option("--id", a.id, "Command id (default: generated)");
+
+  s.hold = app.add_subcommand("hold", "Hold an LVLH attitude (default: the current one)");
+  add_common(s.hold, c);
+  s.hold->add_option("--attitude", a.attitude, "+XVV, -XVV or ypr:Y,P,R");
+  s.hold->add_flag("--wait", a.wait, "Wait for COMPLETED");
+  s.hold->add_option("--id", a.id, "Command id");
+  add_timeout(s.hold, c);
+
+  s.abort = app.add_subcommand("abort", "Abort the maneuver in progress (the planner holds the current attitude)");
+  add_common(s.abort, c);
+  s.abort->add_flag("--wait", a.wait, "Wait for COMPLETED");
+  s.abort->add_option("--id", a.id, "Command id");
+  add_timeout(s.abort, c);
+
+  s.ack = app.add_subcommand("ack", "Acknowledge an SSV alarm");
+  add_common(s.ack, c);
+  s.ack->add_option("alarm_id", a.alarm_id, "Alarm id (see `alarms`)");
+  s.ack->add_flag("--all", a.ack_all, "Acknowledge every alarm");
+  s.ack->add_option("--id", a.id, "Command id");
+  add_timeout(s.ack, c);
+
+  s.time_scale = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
+  add_common(s.time_scale, c);
+  s.time_scale->add_option("scale", a.scale, "0 = lockstep, 1 = real time, S = accelerated (0 or within [0.01, 10000])")
+      ->required()
+      ->check(check_time_scale);
+  s.time_scale->add_option("--id", a.id, "Command id");
+  add_timeout(s.time_scale, c);
+}
+
+void add_view_subcommands(CLI::App& app, Common& c, ViewArgs& v, Subcommands& s) {
+  s.watch = app.add_subcommand("watch", "Live events: acks, alarms, plans, status, service liveliness");
+  add_common(s.watch, c);
+  auto& w = v.watch;
+  s.watch->add_flag("--alarms", w.alarms, "Only alarms (and liveliness)");
+  s.watch->add_flag("--liveliness", w.liveliness, "Only service liveliness (system/health alone: light enough for a supervisor)");
+  s.watch->add_flag("--status", w.status, "Thermal status lines (every --every-s of sim time)");
+  s.watch->add_flag("--attitude", w.attitude, "Attitude lines (every --every-s of sim time)");
+  s.watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines (each the first sample at or after a multiple of it)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  s.watch->add_option("--duration-s", w.duration_s, "Stop after this many wall seconds (0: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
+
+  s.plans = app.add_subcommand("plans", "List the published plan (durable topic)");
+  add_common(s.plans, c);
+  s.plans->add_option("--listen-s", v.listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
+  s.alarms = app.add_subcommand("alarms", "List known SSV alarms and their states (durable topic)");
+  add_common(s.alarms, c);
+  s.alarms->add_option("--listen-s", v.listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
+
+  s.echo = app.add_subcommand("echo", "Print a topic's samples as they arrive (one JSON object per line)");
+  add_common(s.echo, c);
+  s.echo->add_option("topic", v.echo.topic, "Topic name, e.g. attitude/state")->required();
+  s.echo->add_option("--count", v.echo.count, "Stop after N samples")->check(CLI::Range(0L, 1000000000L));
+  s.echo->add_option("--duration-s", v.echo.duration_s, "Stop after this many wall seconds")->check(CLI::Range(0.0, 1e6));
+  s.topics = app.add_subcommand("topics", "Every topic now: type, writers and their participants, samples per second");
+  add_common(s.topics, c);
+  s.topics->add_option("--listen-s", v.topics.listen_s, "Wall seconds to listen")->check(CLI::Range(0.5, 600.0))->capture_default_str();
+
+  if (const char* state = std::getenv("GNC_STATE_DIR"); state && *state) v.history.recording = std::string(state) + "/recording.db3";
+  s.history = app.add_subcommand("history", "Every ground command of a flight recording: who sent it, when, its whole ack lifecycle");
+  s.history->add_option("--recording", v.history.recording, "Recording written by gnc-record (default: $GNC_STATE_DIR/recording.db3)")
+      ->required(v.history.recording.empty());
+  s.history->add_option("--id", v.history.command_id, "Only this command");
+  s.history->add_flag("--json", c.json, "One JSON object per command");
+  s.rendezvous = ground::add_rendezvous_subcommand(app, v.rendezvous);
+  add_common(s.rendezvous, c);
+  add_timeout(s.rendezvous, c);
+}
+
+// The given command subcommand, sent; nullopt when the subcommand is not one of them.
+std::optional<int> run_command_subcommand(const Common& c, const CommandArgs& a, const Subcommands& s) {
+  if (*s.maneuver) {
+    auto cmd = base_command(gnc::GROUND_MANEUVER, a.id, "man");
+    set_text(cmd, &gnc::GroundCommand::to_attitude, a.to, "--to");
+    set_text(cmd, &gnc::GroundCommand::from_attitude, a.from, "--from");
+    if (a.algorithm.size() > 16) throw std::length_error("--algorithm longer than 16 characters");
+    cmd.algorithm(a.algorithm);
+    if (a.start.size() > 32) throw std::length_error("--start longer than 32 characters");
+    cmd.start(a.start);
+    cmd.duration_min(a.duration_min);  // validated by the planner, which answers REJECTED with the reason
+    cmd.accept_ssv(a.accept_ssv);
+    return run_command(c, cmd, a.wait);
+  }
+  if (*s.hold) {
+    auto cmd = base_command(gnc::GROUND_HOLD, a.id, "hold");
+    set_text(cmd, &gnc::GroundCommand::to_attitude, a.attitude, "--attitude");
+    return run_command(c, cmd, a.wait);
+  }
+  if (*s.abort) return run_command(c, base_command(gnc::GROUND_ABORT, a.id, "abort"), a.wait);
+  if (*s.ack) {
+    if (a.alarm_id.empty() == !a.ack_all) {
+      std::cerr << "gnc-ground: error: give an ALARM_ID or --all\n";
+      return 2;
+    }
+    auto cmd = base_command(gnc::GROUND_ACK_ALARM, a.id, "ack");
+    set_text(cmd, &gnc::GroundCommand::alarm_id, a.alarm_id, "ALARM_ID");
+    cmd.ack_all(a.ack_all);
+    return run_command(c, cmd, true);
+  }
+  if (*s.time_scale) {
+    auto cmd = base_command(gnc::GROUND_SET_TIME_SCALE, a.id, "ts");
+    cmd.time_scale(a.scale);
+    return run_command(c, cmd, true);
+  }
+  return std::nullopt;
+}
+
+// The given viewing subcommand (or rendezvous, which has its own client); 2 when none was given.
+int run_view_subcommand(const Common& c, ViewArgs& v, const Subcommands& s) {
+  if (*s.watch) return run_watch(c, v.watch);
+  if (*s.plans) return run_listing(c, true, v.listen_s);
+  if (*s.alarms) return run_listing(c, false, v.listen_s);
+  if (*s.echo) {
+    v.echo.domain = c.domain;
+    v.echo.profiles = c.profiles;
+    v.echo.security = security_as(c, "viewer");
+    v.echo.json = c.json;
+    return ground::echo_topic(v.echo);
+  }
+  if (*s.topics) {
+    v.topics.domain = c.domain;
+    v.topics.profiles = c.profiles;
+    v.topics.security = security_as(c, "viewer");
+    v.topics.json = c.json;
+    return ground::list_topics(v.topics);
+  }
+  if (*s.history) {
+    v.history.json = c.json;
+    return ground::print_history(v.history);
+  }
+  if (*s.rendezvous) {
+    v.rendezvous.domain = c.domain;
+    v.rendezvous.profiles = c.profiles;
+    v.rendezvous.security = security_as(c, "ground-operator");
+    v.rendezvous.json = c.json;
+    v.rendezvous.timeout_s = c.timeout_s;
+    return ground::run_rendezvous(v.rendezvous);
+  }
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -305,108 +503,11 @@ int main(int argc, char** argv) {
   app.add_option("--identity", c.security.identity,
                  "DDS-Security identity in the PKI (default: ground-operator to command, viewer to watch and list)");
   runtime::add_security_options(app, c.security);
-  // Accept the common options after the subcommand name as well; --timeout-s only where acks are waited for.
-  const auto add_common = [&](CLI::App* sub) {
-    sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200));
-    sub->add_flag("--json", c.json, "One JSON object per line");
-  };
-  const auto add_timeout = [&](CLI::App* sub) {
-    sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
-  };
-
-  std::string id, to, from, algorithm = "eigenaxis", start = "now", attitude, alarm_id;
-  double duration_min = 93.0, scale = 0.0;
-  bool wait = false, ack_all = false, accept_ssv = false;
-
-  auto* man = app.add_subcommand("maneuver", "Plan and fly a maneuver");
-  add_common(man);
-  man->add_option("--to", to, "Target attitude: +XVV, -XVV or ypr:Y,P,R")->required();
-  man->add_option("--from", from, "Initial attitude (default: the current one)");
-  man->add_option("--algorithm", algorithm, "eigenaxis | opm | tcopm")->capture_default_str();
-  man->add_option("--duration-min", duration_min, "Maneuver duration, minutes")->capture_default_str();
-  man->add_option("--start", start, "now | orbit-noon | t=S (sim seconds)")->capture_default_str();
-  man->add_flag("--wait", wait,
-                "Wait for COMPLETED (exit 0; 4 if actual SSV alarms were raised during it) or REJECTED/FAILED/ABORTED (exit 1), "
-                "with a progress line every tenth of the maneuver");
-  man->add_flag("--accept-ssv", accept_ssv, "Fly the plan even if its screening predicts an SSV (otherwise REJECTED)");
-  add_timeout(man);
-  man->add_option("--id", id, "Command id (default: generated)");
-
-  auto* hold = app.add_subcommand("hold", "Hold an LVLH attitude (default: the current one)");
-  add_common(hold);
-  hold->add_option("--attitude", attitude, "+XVV, -XVV or ypr:Y,P,R");
-  hold->add_flag("--wait", wait, "Wait for COMPLETED");
-  hold->add_option("--id", id, "Command id");
-  add_timeout(hold);
-
-  auto* abort = app.add_subcommand("abort", "Abort the maneuver in progress (the planner holds the current attitude)");
-  add_common(abort);
-  abort->add_flag("--wait", wait, "Wait for COMPLETED");
-  abort->add_option("--id", id, "Command id");
-  add_timeout(abort);
-
-  auto* ack = app.add_subcommand("ack", "Acknowledge an SSV alarm");
-  add_common(ack);
-  ack->add_option("alarm_id", alarm_id, "Alarm id (see `alarms`)");
-  ack->add_flag("--all", ack_all, "Acknowledge every alarm");
-  ack->add_option("--id", id, "Command id");
-  add_timeout(ack);
-
-  auto* ts = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
-  add_common(ts);
-  ts->add_option("scale", scale, "0 = lockstep, 1 = real time, S = accelerated (0 or within [0.01, 10000])")
-      ->required()
-      ->check([](const std::string& text) -> std::string {
-        // CLI11 would read '' as 0 (lockstep): a time scale must be written out, finite, and one the clock takes.
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-          return "time scale '" + text + "' is not a finite number";
-        if (!(v == 0.0 || (v >= 0.01 && v <= 10000.0))) return "time scale must be 0 (lockstep) or within [0.01, 10000]";
-        return "";
-      });
-  ts->add_option("--id", id, "Command id");
-  add_timeout(ts);
-
-  WatchOptions w;
-  auto* watch = app.add_subcommand("watch", "Live events: acks, alarms, plans, status, service liveliness");
-  add_common(watch);
-  watch->add_flag("--alarms", w.alarms, "Only alarms (and liveliness)");
-  watch->add_flag("--liveliness", w.liveliness, "Only service liveliness (system/health alone: light enough for a supervisor)");
-  watch->add_flag("--status", w.status, "Thermal status lines (every --every-s of sim time)");
-  watch->add_flag("--attitude", w.attitude, "Attitude lines (every --every-s of sim time)");
-  watch->add_option("--every-s", w.every_s, "Sim seconds between status/attitude lines (each the first sample at or after a multiple of it)")->check(CLI::Range(0.0, 1e6))->capture_default_str();
-  watch->add_option("--duration-s", w.duration_s, "Stop after this many wall seconds (0: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
-
-  double listen_s = 2.0;
-  auto* plans = app.add_subcommand("plans", "List the published plan (durable topic)");
-  add_common(plans);
-  plans->add_option("--listen-s", listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
-  auto* alarms = app.add_subcommand("alarms", "List known SSV alarms and their states (durable topic)");
-  add_common(alarms);
-  alarms->add_option("--listen-s", listen_s, "Discovery time to wait")->check(CLI::Range(0.1, 60.0));
-
-  ground::EchoOptions echo_options;
-  auto* echo = app.add_subcommand("echo", "Print a topic's samples as they arrive (one JSON object per line)");
-  add_common(echo);
-  echo->add_option("topic", echo_options.topic, "Topic name, e.g. attitude/state")->required();
-  echo->add_option("--count", echo_options.count, "Stop after N samples")->check(CLI::Range(0L, 1000000000L));
-  echo->add_option("--duration-s", echo_options.duration_s, "Stop after this many wall seconds")->check(CLI::Range(0.0, 1e6));
-  ground::TopicsOptions topics_options;
-  auto* topics = app.add_subcommand("topics", "Every topic now: type, writers and their participants, samples per second");
-  add_common(topics);
-  topics->add_option("--listen-s", topics_options.listen_s, "Wall seconds to listen")->check(CLI::Range(0.5, 600.0))->capture_default_str();
-  ground::HistoryOptions history_options;
-  if (const char* state = std::getenv("GNC_STATE_DIR"); state && *state) history_options.recording = std::string(state) + "/recording.db3";
-  auto* history = app.add_subcommand("history", "Every ground command of a flight recording: who sent it, when, its whole ack lifecycle");
-  history->add_option("--recording", history_options.recording, "Recording written by gnc-record (default: $GNC_STATE_DIR/recording.db3)")
-      ->required(history_options.recording.empty());
-  history->add_option("--id", history_options.command_id, "Only this command");
-  history->add_flag("--json", c.json, "One JSON object per command");
-  ground::RendezvousOptions rendezvous_options;
-  auto* rendezvous = ground::add_rendezvous_subcommand(app, rendezvous_options);
-  add_common(rendezvous);
-  add_timeout(rendezvous);
+  CommandArgs command_args;
+  ViewArgs view_args;
+  Subcommands subs;
+  add_command_subcommands(app, c, command_args, subs);
+  add_view_subcommands(app, c, view_args, subs);
 
   try {
     app.parse(argc, argv);
@@ -417,81 +518,17 @@ int main(int argc, char** argv) {
     std::cerr << "gnc-ground: error: " << (unknown ? *unknown : std::string(e.what())) << " (see --help)\n";
     return 2;
   }
-  if (top_timeout->count() > 0 && (*watch || *plans || *alarms || *echo || *history || *topics)) {
+  if (top_timeout->count() > 0 && subs.waits_for_no_ack()) {
     std::cerr << "gnc-ground: error: --timeout-s limits the wait for acks; " << app.get_subcommands().front()->get_name()
               << " waits for none (watch and echo have --duration-s, plans and alarms --listen-s; topics --listen-s, history reads a file)\n";
     return 2;
   }
   runtime::install_shutdown_handlers();
   try {
-    if (*man) {
-      auto cmd = base_command(gnc::GROUND_MANEUVER, id, "man");
-      set_text(cmd, &gnc::GroundCommand::to_attitude, to, "--to");
-      set_text(cmd, &gnc::GroundCommand::from_attitude, from, "--from");
-      if (algorithm.size() > 16) throw std::length_error("--algorithm longer than 16 characters");
-      cmd.algorithm(algorithm);
-      if (start.size() > 32) throw std::length_error("--start longer than 32 characters");
-      cmd.start(start);
-      cmd.duration_min(duration_min);  // validated by the planner, which answers REJECTED with the reason
-      cmd.accept_ssv(accept_ssv);
-      return run_command(c, cmd, wait);
-    }
-    if (*hold) {
-      auto cmd = base_command(gnc::GROUND_HOLD, id, "hold");
-      set_text(cmd, &gnc::GroundCommand::to_attitude, attitude, "--attitude");
-      return run_command(c, cmd, wait);
-    }
-    if (*abort) return run_command(c, base_command(gnc::GROUND_ABORT, id, "abort"), wait);
-    if (*ack) {
-      if (alarm_id.empty() == !ack_all) {
-        std::cerr << "gnc-ground: error: give an ALARM_ID or --all\n";
-        return 2;
-      }
-      auto cmd = base_command(gnc::GROUND_ACK_ALARM, id, "ack");
-      set_text(cmd, &gnc::GroundCommand::alarm_id, alarm_id, "ALARM_ID");
-      cmd.ack_all(ack_all);
-      return run_command(c, cmd, true);
-    }
-    if (*ts) {
-      auto cmd = base_command(gnc::GROUND_SET_TIME_SCALE, id, "ts");
-      cmd.time_scale(scale);
-      return run_command(c, cmd, true);
-    }
-    if (*watch) return run_watch(c, w);
-    if (*plans) return run_listing(c, true, listen_s);
-    if (*echo) {
-      echo_options.domain = c.domain;
-      echo_options.profiles = c.profiles;
-      echo_options.security = security_as(c, "viewer");
-      echo_options.json = c.json;
-      return ground::echo_topic(echo_options);
-    }
-    if (*alarms) return run_listing(c, false, listen_s);
-    if (*topics) {
-      topics_options.domain = c.domain;
-      topics_options.profiles = c.profiles;
-      topics_options.security = security_as(c, "viewer");
-      topics_options.json = c.json;
-      return ground::list_topics(topics_options);
-    }
-    if (*history) {
-      history_options.json = c.json;
-      return ground::print_history(history_options);
-    }
-    if (*rendezvous) {
-      rendezvous_options.domain = c.domain;
-      rendezvous_options.profiles = c.profiles;
-      rendezvous_options.security = security_as(c, "ground-operator");
-      rendezvous_options.json = c.json;
-      rendezvous_options.timeout_s = c.timeout_s;
-      return ground::run_rendezvous(rendezvous_options);
-    }
-  } catch (const std::length_error& e) {
-    std::cerr << "gnc-ground: error: " << e.what() << '\n';
-    return 2;
+    if (const auto code = run_command_subcommand(c, command_args, subs)) return *code;
+    return run_view_subcommand(c, view_args, subs);
   } catch (const std::exception& e) {
     std::cerr << "gnc-ground: error: " << e.what() << '\n';
     return 2;
   }
-  return 2;
 }

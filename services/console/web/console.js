@@ -377,7 +377,8 @@
     box('v-rate', fmt(s.sun_rate_deg_per_min, 2), s.sunlit === false ? 'ok' : rateLevel);
     box('v-avg', fmt(avg, 2), rateLevel);
     box('v-proj', fmt(proj, 2), rateLevel);
-    box('v-minavg', fmt(s.min_window_avg_deg_per_min, 2), s.min_window_avg_deg_per_min < thr ? 'crit' : 'ok');
+    const minAvg = isNum(s.min_window_avg_deg_per_min) && s.min_window_avg_deg_per_min >= 0 ? s.min_window_avg_deg_per_min : null;
+    box('v-minavg', fmt(minAvg, 2), minAvg === null ? '' : minAvg < thr ? 'crit' : 'ok');  // no complete window yet: no colour
     box('v-dwell', fmt(s.max_cone_dwell_min, 1), dwellLevel);
     const p = plan || {};
     box('v-pred', plan ? `${fmt(p.min_avg_deg_per_min, 2)} °/min / ${fmt(p.max_dwell_min, 1)} min` : '—',
@@ -475,6 +476,7 @@
     syncTable($('alarms').tBodies[0], alarms, (a) => a.alarm_id, alarmRow, 'no alarms', 12);
     const open = alarms.filter(needsAck).length;
     setText('alarm-count', alarms.length ? `${alarms.length} listed, ${open} to acknowledge` : '');
+    $('ack-all').hidden = open === 0;   // nothing to acknowledge: no button
     syncTable($('commands').tBodies[0], [...(S.commands || [])].reverse(), (c) => c.command_id, commandRow,
       'no commands', 8);
   }

@@ -12,6 +12,8 @@ default graph (started by the launcher, console included) fly a frozen-sun pitch
 - the console SIGKILLed: the launcher restarts it, the open page reconnects by itself, the view starts again from the
   flight recording (the maneuver's history with its sender, the chart from before the restart), the acknowledged
   alarm is there, and the same operator token commands again (a hold, ACCEPTED);
+- the console SIGSTOPped: the clock does not wait for it (60 s of sim time fly while it is stopped), the launcher
+  reports it LOST and replaces it, and the page moves again;
 - the browser logged no error other than the refused requests (and the reconnection).
 A screenshot of each state is kept in --artifacts (look at them).
 Usage: test_console.py CASE --bin-dir DIR --repo DIR --artifacts DIR      (case: browser_frozen_sun)
@@ -240,6 +242,28 @@ def case_browser_frozen_sun(c):
         w.wait_ack(hold_id, "ACCEPTED", 30)
         log(f"console SIGKILLed (pid {old} -> {new}): the page reconnected, and the same token commanded {hold_id}")
         shot(driver, "6-after-console-restart")
+        # The other bad day: the console SIGSTOPped (hung). Nothing waits for an observer, so the clock runs on while
+        # it is stopped; the launcher sees it LOST, SIGKILLs it and starts another; the page comes back by itself.
+        stopped = c.pids()["console"]
+        t_stop = w.events("attitude")[-1]["t_s"]
+        os.kill(stopped, signal.SIGSTOP)
+        t_stop_wall = time.monotonic()
+
+        def ran_while_stopped():
+            if not g.alive(stopped):   # SIGKILLed by the launcher before the clock got that far
+                return "replaced first"
+            return "ran" if w.events("attitude")[-1]["t_s"] >= t_stop + 60.0 else None
+        outcome = c.wait_for("60 s of sim time while the console is stopped", ran_while_stopped, 30)
+        ran_s = time.monotonic() - t_stop_wall
+        check(outcome == "ran", f"the clock did not fly 60 s of sim time while the console (pid {stopped}) was stopped")
+        replaced = c.wait_for("the hung console replaced", lambda: (lambda p: p if p not in (None, stopped) else None)(
+            c.pids().get("console")), 40)
+        check("console liveliness lost" in c.launcher_output(), "the launcher did not report the stopped console LOST")
+        t_back = float(attr(driver, "#sim-time", "data-t-s"))
+        wait_page(c, "sim time moving after the hung console's replacement",
+                  lambda: float(attr(driver, "#sim-time", "data-t-s")) > t_back + 60 or None, 60)
+        log(f"console SIGSTOPped (pid {stopped}): 60 s of sim time flew in {ran_s:.1f} s wall while it was stopped; "
+            f"replaced by pid {replaced}; the page moves again")
         errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE" and "status of 403" not in e["message"]
                   and "status of 400" not in e["message"] and "api/events" not in e["message"]]
         check(not errors, f"browser errors: {errors[:3]}")

@@ -1,6 +1,7 @@
 // The console's view model, driven sample by sample: progress and propellant against closed forms, the predicted
 // curve against a rotation whose body sun rate is known exactly, the lockstep rate, command lifecycles, liveliness.
 #include "console/console_model.hpp"
+#include "ground_format/format.hpp"
 
 #include <gtest/gtest.h>
 
@@ -96,6 +97,22 @@ TEST(ConsoleModel, ProgressAndPropellantOfTheManeuverInFlight) {
   m.on_ack(ack("m-1", "gnc-attitude-planner", gnc::ACK_COMPLETED, 300.0));
   EXPECT_DOUBLE_EQ(m.state(2.0)["maneuver"]["percent"].get<double>(), 100.0);  // clamped past the end
   EXPECT_EQ(m.state(2.0)["maneuver"]["phase"], "COMPLETED");
+}
+
+// The rule the console shares with gnc-ground's progress lines: clamped to the maneuver, nothing for no duration.
+TEST(ManeuverProgress, ClampedToTheManeuverAndEmptyWithoutADuration) {
+  const auto before = gnc::ground::maneuver_progress(50.0, 100.0, 200.0);
+  EXPECT_EQ(before.elapsed_s, 0.0);
+  EXPECT_EQ(before.remaining_s, 200.0);
+  EXPECT_EQ(before.percent, 0.0);
+  const auto mid = gnc::ground::maneuver_progress(250.0, 100.0, 200.0);
+  EXPECT_DOUBLE_EQ(mid.percent, 75.0);
+  EXPECT_DOUBLE_EQ(mid.elapsed_s + mid.remaining_s, 200.0);
+  for (const double bad : {0.0, -5.0, std::nan("")}) {
+    const auto none = gnc::ground::maneuver_progress(250.0, 100.0, bad);
+    EXPECT_EQ(none.percent, 0.0) << bad;
+    EXPECT_EQ(none.remaining_s, 0.0) << bad;
+  }
 }
 
 TEST(ConsoleModel, PropellantUseIsUnknownToAConsoleThatJoinedAfterTheStart) {

@@ -375,8 +375,8 @@
       if (b.className !== cls) b.className = cls;
     };
     box('v-rate', fmt(s.sun_rate_deg_per_min, 2), s.sunlit === false ? 'ok' : rateLevel);
-    box('v-avg', fmt(avg, 2), rateLevel);
-    box('v-proj', fmt(proj, 2), rateLevel);
+    box('v-avg', fmt(avg, 2), isNum(avg) ? rateLevel : '');     // no complete window yet: no colour
+    box('v-proj', fmt(proj, 2), isNum(proj) ? rateLevel : '');
     const minAvg = isNum(s.min_window_avg_deg_per_min) && s.min_window_avg_deg_per_min >= 0 ? s.min_window_avg_deg_per_min : null;
     box('v-minavg', fmt(minAvg, 2), minAvg === null ? '' : minAvg < thr ? 'crit' : 'ok');  // no complete window yet: no colour
     box('v-dwell', fmt(s.max_cone_dwell_min, 1), dwellLevel);

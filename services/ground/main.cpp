@@ -452,36 +452,30 @@ std::optional<int> run_command_subcommand(const Common& c, const CommandArgs& a,
   return std::nullopt;
 }
 
+// The bus settings of the common options, for a subcommand with options of its own.
+template <typename Options>
+Options& on_bus(Options& o, const Common& c, const std::string& default_identity) {
+  o.domain = c.domain;
+  o.profiles = c.profiles;
+  o.security = security_as(c, default_identity);
+  o.json = c.json;
+  return o;
+}
+
 // The given viewing subcommand (or rendezvous, which has its own client); 2 when none was given.
 int run_view_subcommand(const Common& c, ViewArgs& v, const Subcommands& s) {
   if (*s.watch) return run_watch(c, v.watch);
   if (*s.plans) return run_listing(c, true, v.listen_s);
   if (*s.alarms) return run_listing(c, false, v.listen_s);
-  if (*s.echo) {
-    v.echo.domain = c.domain;
-    v.echo.profiles = c.profiles;
-    v.echo.security = security_as(c, "viewer");
-    v.echo.json = c.json;
-    return ground::echo_topic(v.echo);
-  }
-  if (*s.topics) {
-    v.topics.domain = c.domain;
-    v.topics.profiles = c.profiles;
-    v.topics.security = security_as(c, "viewer");
-    v.topics.json = c.json;
-    return ground::list_topics(v.topics);
-  }
+  if (*s.echo) return ground::echo_topic(on_bus(v.echo, c, "viewer"));
+  if (*s.topics) return ground::list_topics(on_bus(v.topics, c, "viewer"));
   if (*s.history) {
     v.history.json = c.json;
     return ground::print_history(v.history);
   }
   if (*s.rendezvous) {
-    v.rendezvous.domain = c.domain;
-    v.rendezvous.profiles = c.profiles;
-    v.rendezvous.security = security_as(c, "ground-operator");
-    v.rendezvous.json = c.json;
     v.rendezvous.timeout_s = c.timeout_s;
-    return ground::run_rendezvous(v.rendezvous);
+    return ground::run_rendezvous(on_bus(v.rendezvous, c, "ground-operator"));
   }
   return 2;
 }

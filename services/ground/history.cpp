@@ -20,7 +20,7 @@ nlohmann::json as_json(const CommandHistory& h) {
 
 void print_text(const CommandHistory& h) {
   if (h.sends == 0) {
-    std::cout << "[t=       ?   ] " << h.command_id << "  (command not recorded: sent before the recorder ran)\n";
+    std::cout << "[t=       ?   ] " << h.command_id << "  (the command itself is not in the recording: sent before the recorder ran or had matched its writer; its acks are)\n";
   } else {
     std::cout << (std::isnan(h.received_t_s) ? std::string("[t=      ---  ]") : stamp(h.received_t_s)) << " " << h.command_id << "  " << h.kind << "  from " << (h.sender.empty() ? "?" : h.sender)
               << " at " << iso_utc(h.sent_receive_time_ns) << (h.sends > 1 ? "  (sent " + std::to_string(h.sends) + " times)" : "")

@@ -26,7 +26,7 @@ struct CommandHistory {
   // service received it; NaN without any ack.
   double received_t_s = std::numeric_limits<double>::quiet_NaN();
   std::int64_t sent_receive_time_ns = 0;
-  int sends = 0;  // 0: the command itself was not recorded (sent before the recorder ran)
+  int sends = 0;  // 0: the command itself was not recorded (sent before the recorder ran or had matched its writer)
   nlohmann::json command;              // the command's fields
   std::vector<nlohmann::json> acks;    // {t_s, service, state, reason}
 };

@@ -30,13 +30,21 @@ class EventQueue {
     ready_.notify_one();
     return true;
   }
-  // Runs every queued item, waiting up to `timeout` for the first one. Returns how many ran.
-  std::size_t run_for(std::chrono::milliseconds timeout) {
+  // Runs every queued item (at most `max_items`, the oldest first), waiting up to `timeout` for the first one.
+  // Returns how many ran.
+  std::size_t run_for(std::chrono::milliseconds timeout, std::size_t max_items = SIZE_MAX) {
     std::deque<std::function<void()>> batch;
     {
       std::unique_lock lock(mutex_);
       ready_.wait_for(lock, timeout, [&] { return !queue_.empty() || woken_; });
-      batch.swap(queue_);
+      if (queue_.size() <= max_items) {
+        batch.swap(queue_);
+      } else {
+        for (std::size_t i = 0; i < max_items; ++i) {
+          batch.push_back(std::move(queue_.front()));
+          queue_.pop_front();
+        }
+      }
       woken_ = false;
     }
     for (auto& work : batch) work();

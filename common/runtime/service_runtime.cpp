@@ -187,7 +187,16 @@ int ServiceRuntime::run(const Loop& loop) {
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     }
     const auto wait = loop.wait ? loop.wait() : std::chrono::milliseconds(20);
-    events_.run_for(wait);
+    if (slow_injected()) {
+      if (!slow_logged_) log_.warn("fault injection: logic loop slowed to 20 events per 100 ms (SIGUSR1 again ends it)");
+      slow_logged_ = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      events_.run_for(wait, 20);
+    } else {
+      if (slow_logged_) log_.info("fault injection: logic loop at full speed again");
+      slow_logged_ = false;
+      events_.run_for(wait);
+    }
     if (loop.after_events) loop.after_events();
     const auto now = std::chrono::steady_clock::now();
     if (now - last_assert_ >= kAssertPeriod) {

@@ -230,6 +230,7 @@ class ServiceRuntime {
   std::set<std::string> created_reads_, created_writes_;
   ServiceLog log_;
   EventQueue events_;
+  bool slow_logged_ = false;  // fault injection: the slow loop was announced
   HealthCounters counters_;
   RefusalCounts refusals_;
   SharedControlRate control_rate_hz_ = std::make_shared<std::atomic<double>>(0.0);

@@ -51,3 +51,8 @@ add_test(NAME recorder.record_export
          COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py record_export
                  --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
 set_tests_properties(recorder.record_export PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)
+# A recorder slowed by fault injection paces the lockstep clock instead of losing samples (~1 min wall).
+add_test(NAME recorder.paced
+         COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py paced
+                 --bin-dir $<TARGET_FILE_DIR:gnc-ephemeris> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(recorder.paced PROPERTIES LABELS integration TIMEOUT 450 PROCESSORS 2)

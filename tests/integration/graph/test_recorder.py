@@ -7,7 +7,11 @@ and every sample it did not receive is counted (metadata, health) exactly as the
 gnc-replay puts a span of the recording back on a replay domain, where a viewer sees the recorded alarm.
 
 The recording is read here with Python's sqlite3 (the schema of docs/recording.md), independently of the C++ reader.
-Usage: test_recorder.py CASE --bin-dir DIR --repo DIR      (case: record_export)
+paced: a recorder slowed by fault injection (alive, slower than the graph) paces the lockstep clock: the clock stays
+within the topology's bound of what it has stored, slows to its rate, runs fast again once it recovers, and the
+recording has no hole.
+
+Usage: test_recorder.py CASE --bin-dir DIR --repo DIR      (case: record_export, paced)
 """
 import json
 import os
@@ -20,7 +24,8 @@ import time
 import graph_harness as g
 from graph_harness import check, log
 
-RECORDER_DOMAINS = {"record_export": 59}
+RECORDER_DOMAINS = {"record_export": 59, "paced": 79}
+PACED_BY_TICKS = 1000     # deploy/graph/topology.json: lockstep.paced_by of gnc-record
 REPLAY_DOMAIN = 190       # a replay domain of the topology, used by this test only
 g.DOMAINS.update(RECORDER_DOMAINS)
 PER_TICK = ("ephemeris/state", "attitude/command", "attitude/state", "thermal/status")
@@ -164,6 +169,53 @@ def case_record_export(c):
     c.assert_nothing_left()
 
 
+def case_paced(c):
+    """A recorder slower than the graph slows the graph instead of losing samples. SIGUSR1 (fault injection) slows the
+    recorder's logic loop to 20 events per 100 ms, liveliness and health on time: ~40 ticks/s of the four per-tick
+    streams, far below the graph's lockstep rate. For 12 s the clock must then stay within PACED_BY_TICKS of what the
+    recorder has stored (each ephemeris health sample against the recorder's next one: the clock waits on the
+    recorder's reported progress, which only grows), the clock's rate must fall to the recorder's, and after SIGUSR1
+    again the clock must run fast once more; the recording then has no hole at all (nothing missed, nothing dropped
+    from the recorder's queue)."""
+    c.env["GNC_FAULT_INJECTION"] = "slow-on-sigusr1"
+    w = c.watch()
+    c.start_graph()
+    w.wait_sim_time(60.0, 60)
+
+    def rate_and_lag(samples):
+        """The clock's ticks per wall second (1-Hz health: one sample per second) and the worst lead of the clock
+        over the recorder's next progress report."""
+        eph = [(i, round(h["t_s"] * 10)) for i, h in enumerate(samples) if h["service"] == "gnc-ephemeris"]
+        rec = [(i, round(h["t_s"] * 10)) for i, h in enumerate(samples) if h["service"] == "gnc-record" and h["ticks"] > 0]
+        leads = [tick - next(r for j, r in rec if j > i) for i, tick in eph if any(j > i for j, _ in rec)]
+        rate = (eph[-1][1] - eph[0][1]) / max(1, len(eph) - 1) if len(eph) > 1 else 0.0
+        rec_rate = (rec[-1][1] - rec[0][1]) / ((len(rec) - 1) * 0.2) if len(rec) > 1 else 0.0
+        return rate, rec_rate, max(leads) if leads else None
+
+    fast, _, _ = rate_and_lag(c.health_samples(6))
+    rec_pid = c.pids()["recorder"]
+    os.kill(rec_pid, signal.SIGUSR1)
+    time.sleep(3.0)   # the backlog it had builds up to the bound
+    slow, rec_slow, lead = rate_and_lag(c.health_samples(12))
+    os.kill(rec_pid, signal.SIGUSR1)
+    log(f"clock {fast:.0f} ticks/s; recorder slowed: its progress {rec_slow:.0f} ticks/s, the clock {slow:.0f} ticks/s, "
+        f"at most {lead} ticks ahead of the recorder (bound {PACED_BY_TICKS})")
+    check(c.pids()["recorder"] == rec_pid, "the slowed recorder was restarted: it was not alive and slow but LOST")
+    check(lead is not None and lead <= PACED_BY_TICKS + 10, f"the clock ran {lead} ticks ahead of the slowed recorder")
+    check(slow < 0.5 * fast, f"the clock ran {slow:.0f} ticks/s with the recorder slowed, {fast:.0f} before: not paced")
+    again, _, _ = rate_and_lag(c.health_samples(6))
+    log(f"recorder at full speed again: the clock {again:.0f} ticks/s")
+    check(again > 2 * slow, f"the clock stayed at {again:.0f} ticks/s after the recorder recovered ({slow:.0f} while slow)")
+    c.stop_graph()
+    path = recording_path(c)
+    holes = sequence_holes(path)
+    meta = dict(query(path, "SELECT key, value FROM metadata"))
+    check(holes == 0 and int(meta.get("samples_missed", "0")) == 0,
+          f"the paced recording has {holes} sequence holes, {meta.get('samples_missed')} missed")
+    log(f"recording: {sum(counts_by_topic(path).values())} samples, no hole")
+    c.assert_nothing_left()
+
+
 def check_topics(c):
     """`gnc-ground topics` on the live graph: each per-tick stream has its one owner writing at the lockstep rate."""
     res = subprocess.run([c.ground_exe, "--domain", str(c.domain), "--json", "topics", "--listen-s", "3"], capture_output=True,
@@ -239,7 +291,7 @@ def check_replay(c, path, alarm):
         f"t={thermal[0]['t_s']}..{thermal[-1]['t_s']} s")
 
 
-CASES = {"record_export": case_record_export}
+CASES = {"record_export": case_record_export, "paced": case_paced}
 
 
 def main():

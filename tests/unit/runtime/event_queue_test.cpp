@@ -34,5 +34,17 @@ TEST(EventQueue, WakeEndsTheWaitWithoutQueueingWork) {
   EXPECT_EQ(q.dropped(), 0u);
 }
 
+TEST(EventQueue, AtMostMaxItemsRunOldestFirstTheRestStayQueued) {
+  EventQueue q(64);
+  std::vector<int> ran;
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(q.post([&ran, i] { ran.push_back(i); }));
+  EXPECT_EQ(q.run_for(std::chrono::milliseconds(0), 20), 20u);
+  EXPECT_EQ(q.run_for(std::chrono::milliseconds(0), 20), 20u);
+  EXPECT_EQ(q.run_for(std::chrono::milliseconds(0), 20), 10u);
+  ASSERT_EQ(ran.size(), 50u);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(ran[static_cast<std::size_t>(i)], i);  // every one, once, in order
+  EXPECT_EQ(q.dropped(), 0u);
+}
+
 }  // namespace
 }  // namespace gnc::runtime

@@ -7,6 +7,8 @@ foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_re
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(graph.${case} PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
 endforeach()
+# eigenaxis: 93 min of flight, ~220 s wall on a loaded machine (see WATCHDOG_OVERRIDE_S)
+set_tests_properties(graph.eigenaxis PROPERTIES TIMEOUT 450)
 # OPM: waits for the next orbit noon (93 min of sim time) and flies 93 min, plus the solves (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
 # frozen-sun: 93 min of sim time to orbit noon, then ~20 min to the actual alarm (see WATCHDOG_OVERRIDE_S)

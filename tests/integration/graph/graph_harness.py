@@ -36,7 +36,8 @@ DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_re
            "optimal_reject_abort": 56, "tcopm": 57, "scenario_default": 58}
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
-WATCHDOG_OVERRIDE_S = {"frozen_sun_alarm": 420,   # 93 min of sim time to noon + 20 min to the alarm: slow when loaded
+WATCHDOG_OVERRIDE_S = {"eigenaxis": 420,   # 93 min of flight: ~220 s wall on a loaded machine, where the recorder paces the clock
+                       "frozen_sun_alarm": 420,   # 93 min of sim time to noon + 20 min to the alarm: slow when loaded
                        "opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
                        "tcopm": 870,  # 118 min of sim time to the start, 93 min of flight: ctest TIMEOUT 900
                        "scenario_default": 570}  # 93 min + up to an orbit to noon + 40 min, the waits: ctest 600

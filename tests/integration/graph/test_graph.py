@@ -29,7 +29,7 @@ def case_eigenaxis(c):
     cmd = c.new_id("eig")
     t0 = time.monotonic()
     rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", "eigenaxis", "--duration-min", "93",
-                            "--start", "now", "--wait"], cmd, timeout_s=220)
+                            "--start", "now", "--wait"], cmd, timeout_s=380)
     wall = time.monotonic() - t0
     check(rc == 0, f"maneuver --wait exited {rc}, expected 0 (COMPLETED)")
     check_lifecycle(acks_of(out, cmd), cmd)

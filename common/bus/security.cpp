@@ -37,12 +37,14 @@ constexpr std::uint32_t kParticipantIdRange = 120;
 void limit_transports(const BusSecurity& security, eprosima::fastdds::dds::DomainParticipantQos& qos) {
   using namespace eprosima::fastdds::rtps;
   using eprosima::fastrtps::rtps::Locator_t;
-  // Shared memory between the processes of this host, and UDP only on loopback (or on the one interface asked
+  // Shared memory between the long-lived processes of this host, and UDP only on loopback (or on the one interface asked
   // for): the bus is not reachable from the LAN by default.
   qos.transport().use_builtin_transports = false;
-  auto shm = std::make_shared<SharedMemTransportDescriptor>();
-  if (security.shm_port_queue_capacity > 0) shm->port_queue_capacity(security.shm_port_queue_capacity);
-  qos.transport().user_transports.push_back(shm);
+  if (security.shared_memory) {
+    auto shm = std::make_shared<SharedMemTransportDescriptor>();
+    if (security.shm_port_queue_capacity > 0) shm->port_queue_capacity(security.shm_port_queue_capacity);
+    qos.transport().user_transports.push_back(shm);
+  }
   auto udp = std::make_shared<UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.emplace_back(security.udp_interface.empty() ? "127.0.0.1" : security.udp_interface);
   if (security.udp_interface.empty()) {

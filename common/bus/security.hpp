@@ -24,6 +24,10 @@ struct BusSecurity {
   // Messages the shared-memory port of this participant can queue before the sender drops (0: Fast DDS's 512). A
   // reader of every stream at once (the recorder) needs more than a service reading a few: docs/recording.md.
   std::uint32_t shm_port_queue_capacity = 0;
+  // Short-lived tools (gnc-ground, gnc-replay, test peers) set this false and talk UDP only. Fast DDS 2.9.1 (Debian
+  // 12) wedges a shared-memory port for good when it holds a message whose sender's segment is gone: a process that
+  // exits while a service has not yet read its last messages (docs/architecture.md, Fault model).
+  bool shared_memory = true;
 };
 
 std::string default_pki_dir();

@@ -30,7 +30,7 @@ void add_security_options(CLI::App& app, bus::BusSecurity& s) {
                "interop experiments only, said on every health sample");
   app.add_option("--udp-interface", s.udp_interface,
                  "Also reach other hosts over UDP on the interface with this IPv4 address (default: loopback only; "
-                 "shared memory is always on)");
+                 "the services also use shared memory among themselves)");
 }
 
 bool parse_service_args(CLI::App& app, int argc, char** argv, int& exit_code) {

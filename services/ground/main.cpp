@@ -486,6 +486,7 @@ int main(int argc, char** argv) {
   CLI::App app{"gnc-ground: command the GN&C services and watch them (docs/design.md §11)", "gnc-ground"};
   app.require_subcommand(1);
   Common c;
+  c.security.shared_memory = false;  // a short-lived participant: UDP only (bus/security.hpp says why)
   app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 200))->capture_default_str();
   app.add_flag("--json", c.json, "One JSON object per line");
   // Before the subcommand too (gnc-ground --timeout-s 8 hold), but refused with a subcommand that waits for no ack.

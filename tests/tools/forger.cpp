@@ -395,6 +395,7 @@ int main(int argc, char** argv) {
   gnc::runtime::add_security_options(app, o.security);
   CLI11_PARSE(app, argc, argv);
   if (o.security.identity.empty()) o.security.identity = "test-forger";
+  o.security.shared_memory = false;  // a short-lived peer, like gnc-ground: UDP only
   try {
     return o.mode == "samples" ? forge_samples(o) : forge_commands(o);
   } catch (const std::exception& e) {

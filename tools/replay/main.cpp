@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
                "possible (docs/recording.md)", "gnc-replay"};
   replay::ReplayOptions o;
   o.security.identity = "replay";
+  o.security.shared_memory = false;  // it exits when the recording ends: UDP only (bus/security.hpp says why)
   bool json = false;
   app.add_option("recording", o.recording, "Recording file written by gnc-record")->required();
   app.add_option("--domain", o.domain_id, "Replay domain (the topology's replay domains only)")->required();

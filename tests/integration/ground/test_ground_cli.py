@@ -7,6 +7,8 @@
   usage       every tool's usage line names the tool, not the path it was started from
   options     --timeout-s is offered only where acks are waited for; --accept-ssv on maneuver
   offline     gnc-analyze reads recordings without DDS (not linked to Fast DDS) and refuses a file that is not one
+  transports  the short-lived participants (gnc-ground, gnc-replay, the test forger) map no Fast DDS shared memory,
+              while a service beside them does (why: common/bus/security.hpp)
 
 Usage: test_ground_cli.py CASE --bin-dir DIR      Standard library only.
 """
@@ -18,6 +20,8 @@ import tempfile
 import time
 
 EMPTY_DOMAIN = 91  # no test starts services on it
+TRANSPORT_DOMAIN = 92  # the transports case's own domain
+TRANSPORT_REPLAY_DOMAIN = 199  # a replay domain of the topology, used by the transports case only
 TOOLS = ("gnc-ground", "gnc-analyze", "gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor",
          "gnc-attitude-planner", "gnc-rendezvous-planner", "gnc-record", "gnc-test-forger")
 
@@ -106,7 +110,83 @@ def case_offline(b):
         check(not os.path.exists(os.path.join(tmp, "none.db3")), "a refused export created the recording it was asked to read")
 
 
-CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options, "offline": case_offline}
+def shm_mappings(pid):
+    """The Fast DDS shared-memory files (segments and ports) process `pid` has mapped."""
+    with open(f"/proc/{pid}/maps") as f:
+        return sorted({line.split()[-1] for line in f if "/dev/shm/fastrtps_" in line})
+
+
+def wait_for(cond, what, timeout_s=20.0):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if cond():
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+
+
+def stop(procs):
+    for p in procs:
+        if p.poll() is None:
+            p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
+def case_transports(b):
+    # Fast DDS 2.9.1 wedges a shared-memory port when it holds a message from a segment that is gone, so a process
+    # that exits must never have sent over shared memory. Each short-lived tool runs beside a service on a domain of
+    # its own; the service's mappings show the check can fail.
+    domain = ["--domain", str(TRANSPORT_DOMAIN)]
+    procs = []
+    with tempfile.TemporaryDirectory() as tmp:
+        try:
+            service = subprocess.Popen([b("gnc-rendezvous-planner"), *domain, "--state-dir", tmp],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            procs.append(service)
+            wait_for(lambda: shm_mappings(service.pid), "the rendezvous planner to map its shared memory")
+            recording = os.path.join(tmp, "health.db3")
+            tools = {
+                "gnc-ground watch": [b("gnc-ground"), *domain, "watch", "--duration-s", "30"],
+                # its identity is made by the security tests only; the transports do not depend on security
+                "gnc-test-forger": [b("gnc-test-forger"), "commands", *domain, "--insecure", "--count", "1",
+                                    "--match-timeout-s", "30"],
+            }
+            record = subprocess.Popen([b("gnc-record"), *domain, "--out", recording, "--state-dir", tmp],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            procs.append(record)
+            tool_procs = {name: subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                          for name, argv in tools.items()}
+            procs.extend(tool_procs.values())
+            time.sleep(4.0)  # every participant created, its transports opened
+            for name, p in tool_procs.items():
+                check(p.poll() is None, f"{name} exited early (code {p.returncode})")
+                maps = shm_mappings(p.pid)
+                print(f"{name}: {len(maps)} shared-memory mappings")
+                check(not maps, f"{name} maps Fast DDS shared memory: {maps}")
+            for name, p in (("gnc-rendezvous-planner", service), ("gnc-record", record)):
+                maps = shm_mappings(p.pid)
+                print(f"{name} (a service): {len(maps)} shared-memory mappings")
+                check(maps, f"{name} maps no shared memory: the check above cannot tell")
+            stop([record])
+            replay = subprocess.Popen([b("gnc-replay"), recording, "--domain", str(TRANSPORT_REPLAY_DOMAIN),
+                                       "--wait-readers-s", "30"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            procs.append(replay)
+            time.sleep(4.0)
+            check(replay.poll() is None, f"gnc-replay exited early (code {replay.returncode})")
+            maps = shm_mappings(replay.pid)
+            print(f"gnc-replay: {len(maps)} shared-memory mappings")
+            check(not maps, f"gnc-replay maps Fast DDS shared memory: {maps}")
+        finally:
+            stop(procs)
+
+
+CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options, "offline": case_offline,
+         "transports": case_transports}
 
 
 def main():

@@ -1,2 +1,2 @@
-gnc_unit_test(bus_tests peer_authentication_test.cpp sample_checks_test.cpp)
+gnc_unit_test(bus_tests peer_authentication_test.cpp sample_checks_test.cpp transport_policy_test.cpp)
 target_link_libraries(bus_tests PRIVATE gnc_bus)

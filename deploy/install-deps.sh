@@ -16,6 +16,8 @@ packages=(
   zlib1g-dev
   # flight recordings (docs/recording.md): SQLite, and its shell for looking into one
   libsqlite3-dev sqlite3
+  # batch analyses over MPI ranks (gnc-analyze --mpi, docs/deployment.md): Open MPI's library and mpirun
+  libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the operator console (docs/console.md): HTTP server library and the page's chart library; its browser test

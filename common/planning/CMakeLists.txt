@@ -21,6 +21,7 @@ add_library(gnc_planning_optimal STATIC
   optimal/optimal_plan.cpp
   optimal/planner.cpp
   optimal/plan_screening.cpp
-  optimal/monte_carlo.cpp)
+  optimal/monte_carlo.cpp
+  optimal/batch_records.cpp)
 target_link_libraries(gnc_planning_optimal PUBLIC gnc_planning_eigenaxis PkgConfig::IPOPT Threads::Threads ${CMAKE_DL_LIBS})
 gnc_warnings(gnc_planning_optimal)

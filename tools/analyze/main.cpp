@@ -6,7 +6,20 @@
 #include "cmd_rendezvous.hpp"
 #include "commands.hpp"
 #include "config/iss_config.hpp"
+#include "mpi_batch.hpp"
 #include "trajectory/csv.hpp"
+
+namespace {
+
+// One line on stderr; inside an MPI job (--mpi) the line names the rank and the whole job ends with the code, so no
+// other rank is left waiting for this one.
+int fail(int exit_code, const char* kind, const std::exception& e) {
+  std::cerr << gnc::analyze::error_prefix() << kind << e.what() << std::endl;
+  gnc::analyze::abort_batch(exit_code);
+  return exit_code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace gnc::analyze;
@@ -40,20 +53,15 @@ int main(int argc, char** argv) {
     std::cerr << "gnc-analyze: error: " << (unknown ? *unknown : std::string(e.what())) << " (see --help)\n";
     return 2;
   } catch (const InputError& e) {
-    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
-    return 2;
+    return fail(2, "error: ", e);
   } catch (const gnc::trajectory::CsvError& e) {
-    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
-    return 2;
+    return fail(2, "error: ", e);
   } catch (const gnc::config::ConfigError& e) {
-    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
-    return 2;
+    return fail(2, "error: ", e);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "gnc-analyze: error: " << e.what() << '\n';
-    return 2;
+    return fail(2, "error: ", e);
   } catch (const std::exception& e) {
-    std::cerr << "gnc-analyze: internal error: " << e.what() << '\n';
-    return 1;
+    return fail(1, "internal error: ", e);
   }
   return 0;
 }

@@ -8,5 +8,6 @@ gnc_unit_test(planning_optimal_tests
   optimal/tcopm_test.cpp)
 target_link_libraries(planning_optimal_tests PRIVATE gnc_planning_optimal)
 gnc_unit_test(planning_dispersion_tests
-  optimal/dispersion_test.cpp)
+  optimal/dispersion_test.cpp
+  optimal/batch_records_test.cpp)
 target_link_libraries(planning_dispersion_tests PRIVATE gnc_planning_optimal)

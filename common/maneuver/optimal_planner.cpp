@@ -70,13 +70,9 @@ std::variant<OptimalJob, std::string> OptimalPlanner::prepare(const ResolvedRequ
 std::variant<Plan, std::string> OptimalPlanner::rebuild(const ResolvedRequest& r, bool thermal, std::vector<double> x) const {
   auto prepared = prepare(r, false);
   if (const auto* reason = std::get_if<std::string>(&prepared)) return *reason;
-  opt::PlanRequest rq = std::get<OptimalJob>(prepared).plan_request;
-  if (!thermal) rq.algorithm = opt::Algorithm::kOpm;
   try {
-    const auto tr = std::make_shared<const opt::Transcription>(rq, model_, ephemeris_);
-    if (static_cast<int>(x.size()) != tr->n_vars())
-      return "saved solution has " + std::to_string(x.size()) + " variables, the transcription " + std::to_string(tr->n_vars());
-    const auto plan = std::make_shared<const opt::OptimalPlan>(tr, std::move(x), ephemeris_);
+    const auto plan = opt::rebuild_plan(std::get<OptimalJob>(prepared).plan_request, thermal, std::move(x), model_,
+                                        ephemeris_);
     Plan p;
     p.request = r;
     p.reference = [plan](double t) { return plan->at(t); };

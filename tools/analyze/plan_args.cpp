@@ -96,12 +96,8 @@ Planned plan_on_ranks(const PlanArgs& a, const spacecraft::SpacecraftModel& mode
   // Rebuilt from rank 0's solution on the same grid: one solve for the whole job, and the same reference bit for bit.
   p.request = plan_request(a, eph);
   if (shared.at(0) == 0.0) p.request.algorithm = Algorithm::kOpm;
-  const auto tr = std::make_shared<const planning::optimal::Transcription>(p.request, model, eph);
-  std::vector<double> x(shared.begin() + 1, shared.end());
-  if (static_cast<int>(x.size()) != tr->n_vars())
-    throw std::runtime_error("rank 0's plan has " + std::to_string(x.size()) + " variables, this rank's grid " +
-                             std::to_string(tr->n_vars()));
-  const auto plan = std::make_shared<const planning::optimal::OptimalPlan>(tr, std::move(x), eph);
+  const auto plan = planning::optimal::rebuild_plan(p.request, shared.at(0) != 0.0,
+                                                    std::vector<double>(shared.begin() + 1, shared.end()), model, eph);
   p.t0_s = plan->t0_s();
   p.tf_s = plan->tf_s();
   p.propellant_kg = plan->propellant_kg();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "spacecraft/orbit_sampler.hpp"
 #include "trajectory/ephemeris_sampling.hpp"
@@ -18,6 +19,17 @@ OptimalPlan::OptimalPlan(std::shared_ptr<const Transcription> tr, std::vector<do
   if (static_cast<int>(x_.size()) != tr_->n_vars()) throw std::invalid_argument("optimal plan: variable count mismatch");
   f_.reserve(static_cast<std::size_t>(tr_->points()));
   for (int j = 0; j < tr_->points(); ++j) f_.push_back(tr_->state_derivative(j, x_.data() + tr_->var(j, 0)));
+}
+
+std::shared_ptr<const OptimalPlan> rebuild_plan(PlanRequest request, bool thermal, std::vector<double> x,
+                                                const spacecraft::SpacecraftModel& model,
+                                                const ephem::EphemerisModel& ephemeris) {
+  if (!thermal) request.algorithm = Algorithm::kOpm;
+  const auto tr = std::make_shared<const Transcription>(request, model, ephemeris);
+  if (static_cast<int>(x.size()) != tr->n_vars())
+    throw std::invalid_argument("the saved solution has " + std::to_string(x.size()) + " variables, this grid " +
+                                std::to_string(tr->n_vars()));
+  return std::make_shared<const OptimalPlan>(tr, std::move(x), ephemeris);
 }
 
 OptimalPlan::Local OptimalPlan::locate(double t_s) const {

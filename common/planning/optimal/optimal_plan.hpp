@@ -50,4 +50,11 @@ class OptimalPlan {
   ephem::EphemerisModel ephemeris_;
 };
 
+// A plan solved elsewhere (a checkpoint, rank 0 of an MPI job) rebuilt from its solution vector on the grid
+// `request` defines — the OPM grid when `thermal` is false, since a TCOPM that converged to its OPM is saved as one.
+// Throws std::invalid_argument naming both variable counts when `x` does not fit that grid.
+std::shared_ptr<const OptimalPlan> rebuild_plan(PlanRequest request, bool thermal, std::vector<double> x,
+                                                const spacecraft::SpacecraftModel& model,
+                                                const ephem::EphemerisModel& ephemeris);
+
 }  // namespace gnc::planning::optimal

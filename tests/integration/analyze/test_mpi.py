@@ -117,6 +117,16 @@ def ranks_of(mpirun_pid):
     return found
 
 
+def cpu_s(pid):
+    """User + system CPU seconds of a live process, 0 once it is gone."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def case_rank_killed(a):
     argv = [*mpirun(a, 3), "montecarlo", "--algorithm", "eigenaxis", "--runs", "3000", "--seed", "5", "--mpi"]
     p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -128,7 +138,12 @@ def case_rank_killed(a):
             ranks = ranks_of(p.pid)
             time.sleep(0.2)
         check(len(ranks) == 3, f"found ranks {ranks} under mpirun")
-        time.sleep(3.0)  # the job is flying runs
+        # Killed only once every rank is flying runs (past MPI_Init and the plan): a kill during start-up is
+        # another failure, reported by mpirun in other words. A rank at work accumulates CPU time; one in MPI_Init
+        # on a cold page cache barely does.
+        while time.monotonic() < deadline and min(cpu_s(pid) for pid in ranks.values()) < 1.0:
+            time.sleep(0.2)
+        check(min(cpu_s(pid) for pid in ranks.values()) >= 1.0, "the ranks never got to work")
         check(p.poll() is None, f"mpirun ended before the kill (exit {p.returncode})")
         os.kill(ranks[1], signal.SIGKILL)
         t_kill = time.monotonic()

@@ -131,6 +131,31 @@ TEST(Opm, WarmStartNeedsFewerIterationsThanCold) {
               warm.propellant_kg);
 }
 
+// A plan rebuilt from its solution vector (checkpoint restore, MPI ranks) is the same plan at every t; a vector
+// from another grid is refused with both counts, never re-interpreted.
+TEST(Opm, RebuiltFromItsSolutionVectorIsTheSamePlan) {
+  const auto model = test::iss_model();
+  const auto eph = test::beta0();
+  auto rq = test::yaw_flip_request(Algorithm::kOpm, 20, 0);
+  const optimal::PlanResult solved = optimal::solve_single_start(rq, model, eph, 0);
+  ASSERT_TRUE(solved.converged) << solved.status;
+  const auto rebuilt = optimal::rebuild_plan(rq, false, solved.plan->variables(), model, eph);
+  for (double t = solved.plan->t0_s(); t <= solved.plan->tf_s(); t += 97.0) {
+    const ReferencePoint a = solved.plan->at(t), b = rebuilt->at(t);
+    EXPECT_EQ(a.q_B_I.coeffs(), b.q_B_I.coeffs()) << "t=" << t;
+    EXPECT_EQ(a.w_B, b.w_B) << "t=" << t;
+  }
+  EXPECT_EQ(rebuilt->propellant_kg(), solved.plan->propellant_kg());
+  rq.segments = 21;
+  try {
+    (void)optimal::rebuild_plan(rq, false, solved.plan->variables(), model, eph);
+    ADD_FAILURE() << "a 20-segment solution was accepted on a 21-segment grid";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(std::to_string(solved.plan->variables().size())), std::string::npos) << what;
+  }
+}
+
 TEST(OptimalRequest, BadRequestsAreRejectedClearly) {
   const auto model = test::iss_model();
   const auto eph = test::beta0();

@@ -8,6 +8,8 @@ packages=(
   cmake g++ make pkg-config ninja-build git
   # middleware: Fast DDS 2.9, its CDR library, the IDL code generator (pulls a JRE) and the CLI
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # network namespaces, links and link loss of the multi-host tests (ip, tc, nft)
+  iproute2 nftables
   # math, optimal control, CLI, JSON
   libeigen3-dev coinor-libipopt-dev libcli11-dev nlohmann-json3-dev
   # Ipopt's pkg-config links -llapack -lblas: their .so links live in the -dev packages

@@ -29,8 +29,16 @@ void add_security_options(CLI::App& app, bus::BusSecurity& s) {
                "Run WITHOUT DDS-Security (no authentication, access control or encryption; docs/security.md): for "
                "interop experiments only, said on every health sample");
   app.add_option("--udp-interface", s.udp_interface,
-                 "Also reach other hosts over UDP on the interface with this IPv4 address (default: loopback only; "
-                 "the services also use shared memory among themselves)");
+                 "Use UDP on the interface with this IPv4 address instead of loopback, to reach other hosts (default: "
+                 "$GNC_UDP_INTERFACE, else loopback only; services of one host also share memory; docs/deployment.md)");
+  app.add_option("--peer", s.peers,
+                 "Another host's interface address to discover services on, unicast (repeat per host; default: "
+                 "$GNC_PEERS, 'a;b')");
+  app.add_option("--discovery-server", s.discovery_servers,
+                 "Discover peers through this Fast DDS discovery server (IPv4:port; repeat for the backups, in server-id "
+                 "order; default: $GNC_DISCOVERY_SERVERS, 'a:p;b:p', else peer-to-peer on this host; docs/deployment.md)");
+  app.add_flag("--no-shared-memory", [&s](std::int64_t) { s.shared_memory = false; },
+               "Talk UDP only (a participant on a host where no other service runs)");
 }
 
 bool parse_service_args(CLI::App& app, int argc, char** argv, int& exit_code) {

@@ -180,6 +180,11 @@ class Case:
         self.orbit = Orbit(self.repo)
         self.ground_security = []  # e.g. ["--insecure"] for a graph started with gnc-launch --insecure
         self.with_console = False  # run the operator console too (default_graph)
+        self.launch_prefix = []    # e.g. ["ip", "netns", "exec", NS]: where the launcher runs (multi-host tests)
+        self.ground_prefix = []    # the same for every gnc-ground
+        self.ground_transport = []  # gnc-ground's transport options there (--udp-interface, --peer)
+        self.resends = 0           # commands sent again by command() because no ack came
+        self.lost_after_s = LOST_AFTER_S
 
     # --- launcher ---
     def default_graph(self):
@@ -232,7 +237,7 @@ class Case:
         return path
 
     def start_graph(self, *extra, graph=None):
-        argv = [os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
+        argv = [*self.launch_prefix, os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
                 graph or self.write_graph(self.default_graph(), "default.json"), "--domain", str(self.domain),
                 "--bin-dir", self.bin_dir, "--log-dir", self.log_dir, "--pid-file", self.pid_file, "--quiet",
                 "--stop-timeout", "5", *extra]
@@ -399,7 +404,8 @@ class Case:
     def ground_argv(self, *args, timeout_s=60):
         """gnc-ground on this case's domain; --timeout-s for the subcommands that wait for acks (the others refuse it)."""
         waits = args and args[0] in ("maneuver", "hold", "abort", "ack", "time-scale", "rendezvous")
-        return [self.ground_exe, "--domain", str(self.domain), *self.ground_security, "--json",
+        return [*self.ground_prefix, self.ground_exe, "--domain", str(self.domain), *self.ground_security,
+                *self.ground_transport, "--json",
                 *(["--timeout-s", str(timeout_s)] if waits else []), *args]
 
     def health_samples(self, duration_s=3):
@@ -472,7 +478,7 @@ class Case:
             lost = False
             while p.poll() is None:
                 waited = time.monotonic() - t0
-                if attempt < ATTEMPTS and waited > LOST_AFTER_S and not watch.acks(cmd_id):
+                if attempt < ATTEMPTS and waited > self.lost_after_s and not watch.acks(cmd_id):
                     lost = True
                     kill_group(p.pid, signal.SIGTERM)
                     try:
@@ -488,7 +494,8 @@ class Case:
             with open(out_path, errors="replace") as f:
                 text = f.read()
             if lost:
-                log(f"WARNING: command {cmd_id} ({' '.join(args)}) got no ack in {LOST_AFTER_S:.0f} s: "
+                self.resends += 1
+                log(f"WARNING: command {cmd_id} ({' '.join(args)}) got no ack in {self.lost_after_s:.0f} s: "
                     "lost before its reader matched; sending it again with the same id")
                 continue
             events, other = [], []
@@ -624,7 +631,7 @@ def check_lifecycle(acks, cmd_id, expect=LIFECYCLE):
 # ---------------------------------------------------------------------------------------------- cases
 
 
-def run_case(cases, watchdog_s, doc):
+def run_case(cases, watchdog_s, doc, case_class=None):
     """The command line of a graph test driver: CASE --bin-dir DIR --repo DIR; runs cases[CASE] on its Case under a
     watchdog of watchdog_s(case) wall seconds (below the ctest TIMEOUT, so that the cleanup still runs)."""
     ap = argparse.ArgumentParser(description=doc.splitlines()[0])
@@ -639,7 +646,7 @@ def run_case(cases, watchdog_s, doc):
     for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGALRM):
         signal.signal(s, on_signal)
     signal.alarm(limit)
-    c = Case(args.case, args.bin_dir, args.repo)
+    c = (case_class or Case)(args.case, args.bin_dir, args.repo)
     t0 = time.monotonic()
     failed = True
     try:

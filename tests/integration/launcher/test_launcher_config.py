@@ -102,6 +102,20 @@ def case_bad_graph():
         ("domain", graph(), ["--domain", "999"], "not a DDS domain id"),
         ("no graph", None, [], "cannot read graph file"),
         ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
+        ("unknown host", graph(), ["--host", "moon", "--address", "flight=10.0.0.1"], "--host 'moon': not a host of"),
+        ("host address missing", graph(), ["--host", "flight", "--address", "flight=10.0.0.1"], "missing: ground"),
+        ("address without host", graph(), ["--address", "flight=10.0.0.1"], "--address needs --host"),
+        ("address syntax", graph(), ["--host", "flight", "--address", "10.0.0.1"], "expected HOST=IPv4"),
+        ("address not IPv4", graph(), ["--host", "flight", "--address", "flight=10.0.0", "--address", "ground=10.0.0.2"],
+         "'10.0.0' is not an IPv4 address"),
+        ("address of a non-host", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                            "ground=10.0.0.2", "--address", "moon=10.0.0.3"], "--address moon=...: not a host"),
+        ("one address, two hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                             "ground=10.0.0.1"], "10.0.0.1 given for two hosts"),
+        ("nothing placed here", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                          "ground=10.0.0.2"], "--host flight: no service of"),
+        ("topology without hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--topology",
+                                             "{tmp}/plain.txt"], "cannot read the topology"),
     ]
     with Box("bad-graph") as box:
         expect_usage_errors(box, cases)
@@ -158,6 +172,20 @@ def case_bad_monitor():
         ("missing exe", graph(executable="no-such-monitor"), [],
          "monitor: executable " + os.path.join(HERE, "no-such-monitor") + " not found"),
         ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
+        ("unknown host", graph(), ["--host", "moon", "--address", "flight=10.0.0.1"], "--host 'moon': not a host of"),
+        ("host address missing", graph(), ["--host", "flight", "--address", "flight=10.0.0.1"], "missing: ground"),
+        ("address without host", graph(), ["--address", "flight=10.0.0.1"], "--address needs --host"),
+        ("address syntax", graph(), ["--host", "flight", "--address", "10.0.0.1"], "expected HOST=IPv4"),
+        ("address not IPv4", graph(), ["--host", "flight", "--address", "flight=10.0.0", "--address", "ground=10.0.0.2"],
+         "'10.0.0' is not an IPv4 address"),
+        ("address of a non-host", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                            "ground=10.0.0.2", "--address", "moon=10.0.0.3"], "--address moon=...: not a host"),
+        ("one address, two hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                             "ground=10.0.0.1"], "10.0.0.1 given for two hosts"),
+        ("nothing placed here", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
+                                          "ground=10.0.0.2"], "--host flight: no service of"),
+        ("topology without hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--topology",
+                                             "{tmp}/plain.txt"], "cannot read the topology"),
     ]
     with Box("bad-monitor") as box:
         expect_usage_errors(box, cases)
@@ -216,6 +244,40 @@ def case_default_graph():
         check("rendezvous-planner" in [line.split()[0] for line in service_lines(full.output(), "scenario")],
               "rendezvous-planner not started although its executable exists")
         check("restored count=0" in full.log("rendezvous-planner"), "rendezvous-planner did not get --state-dir: " + full.log("rendezvous-planner")[-600:])
+        box.assert_nothing_left()
+
+
+def case_host_placement():
+    """--host NAME --address HOST=IPv4 ...: only the services the topology places on NAME start, each (and the monitor)
+    with UDP on this host's address and the other host as its discovery peer; the ground host's processes without
+    shared memory; the scenario's tools get the same through the environment."""
+    with Box("host-placement") as box:
+        bin_dir = os.path.join(box.tmp, "bin")
+        os.makedirs(bin_dir)
+        for exe in ("gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor", "gnc-attitude-planner", "gnc-record",
+                    "gnc-console"):
+            os.symlink(os.path.join(HERE, "fake_service.py"), os.path.join(bin_dir, exe))
+        os.symlink(os.path.join(HERE, "fake_monitor.py"), os.path.join(bin_dir, "gnc-ground"))
+        default = os.path.join(REPO, "deploy", "graph", "default.json")
+        addresses = ["--address", "flight=10.9.0.1", "--address", "ground=10.9.0.2"]
+        expected = {"flight": (["actuator-sim", "attitude-planner", "ephemeris", "recorder", "thermal-monitor"],
+                               "--udp-interface 10.9.0.1 --peer 10.9.0.2"),
+                    "ground": (["console"], "--udp-interface 10.9.0.2 --peer 10.9.0.1 --no-shared-memory")}
+        for host, (services, transport) in expected.items():
+            script = ('cat "$GNC_PID_FILE"; echo "env $GNC_UDP_INTERFACE/$GNC_PEERS"; for i in $(seq 200); do n=0; '
+                      f'for s in {" ".join(services)}; do grep -qs " up pid=" "$GNC_LOG_DIR/$s.log" && n=$((n + 1)); '
+                      f'done; [ $n = {len(services)} ] && exit 0; sleep 0.1; done; exit 1')
+            run = box.launch("--host", host, *addresses, "--run-after", script, graph=default, bin_dir=bin_dir, name=host)
+            check(run.wait() == 0, f"{host}: exit code {run.proc.returncode}, expected 0:\n{run.output()[-2000:]}")
+            out = run.output()
+            listed = sorted(line.split()[0] for line in service_lines(out, "scenario") if not line.startswith("env "))
+            check(listed == services, f"{host}: services up {listed}, expected {services}")
+            for name in services:
+                check(transport in run.log(name), f"{host}: {name} was not given '{transport}': " + run.log(name)[:500])
+            check(re.search(rf"^\[launcher\] +monitor started \(pid \d+\): \S+/gnc-ground {re.escape(transport)} "
+                            r"--domain 97 watch", out, re.M), f"{host}: the monitor did not get '{transport}'")
+            own, peer = transport.split()[1], transport.split()[3]
+            check(f"env {own}/{peer}" in out, f"{host}: the scenario's environment lacks the transport ({own}, {peer})")
         box.assert_nothing_left()
 
 

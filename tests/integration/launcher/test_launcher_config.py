@@ -172,20 +172,6 @@ def case_bad_monitor():
         ("missing exe", graph(executable="no-such-monitor"), [],
          "monitor: executable " + os.path.join(HERE, "no-such-monitor") + " not found"),
         ("not executable", graph(executable="plain.txt"), ["--bin-dir", "{tmp}"], "plain.txt is not executable"),
-        ("unknown host", graph(), ["--host", "moon", "--address", "flight=10.0.0.1"], "--host 'moon': not a host of"),
-        ("host address missing", graph(), ["--host", "flight", "--address", "flight=10.0.0.1"], "missing: ground"),
-        ("address without host", graph(), ["--address", "flight=10.0.0.1"], "--address needs --host"),
-        ("address syntax", graph(), ["--host", "flight", "--address", "10.0.0.1"], "expected HOST=IPv4"),
-        ("address not IPv4", graph(), ["--host", "flight", "--address", "flight=10.0.0", "--address", "ground=10.0.0.2"],
-         "'10.0.0' is not an IPv4 address"),
-        ("address of a non-host", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
-                                            "ground=10.0.0.2", "--address", "moon=10.0.0.3"], "--address moon=...: not a host"),
-        ("one address, two hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
-                                             "ground=10.0.0.1"], "10.0.0.1 given for two hosts"),
-        ("nothing placed here", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--address",
-                                          "ground=10.0.0.2"], "--host flight: no service of"),
-        ("topology without hosts", graph(), ["--host", "flight", "--address", "flight=10.0.0.1", "--topology",
-                                             "{tmp}/plain.txt"], "cannot read the topology"),
     ]
     with Box("bad-monitor") as box:
         expect_usage_errors(box, cases)

@@ -33,12 +33,12 @@ class TwoHosts:
         try:
             for host in ("flight", "ground"):
                 sh("ip", "netns", "add", self.ns[host])
-                sh("ip", "-n", self.ns[host], "link", "set", "lo", "up")
+                sh(*self.prefix(host), "ip", "link", "set", "lo", "up")
             sh("ip", "link", "add", self.tag + "f", "netns", self.ns["flight"], "type", "veth",
                "peer", "name", self.tag + "g", "netns", self.ns["ground"])
             for host, dev in (("flight", self.tag + "f"), ("ground", self.tag + "g")):
-                sh("ip", "-n", self.ns[host], "addr", "add", self.addr[host] + "/24", "dev", dev)
-                sh("ip", "-n", self.ns[host], "link", "set", dev, "up")
+                sh(*self.prefix(host), "ip", "addr", "add", self.addr[host] + "/24", "dev", dev)
+                sh(*self.prefix(host), "ip", "link", "set", dev, "up")
             self.wait_carrier()
         except BaseException:
             self.__exit__(None, None, None)
@@ -49,7 +49,7 @@ class TwoHosts:
         """Until both ends are up with carrier: Fast DDS skips an interface that is not yet running."""
         deadline = time.monotonic() + timeout_s
         while True:
-            states = [subprocess.run(["ip", "-n", self.ns[h], "-o", "link", "show", "dev", self.tag + h[0]],
+            states = [subprocess.run([*self.prefix(h), "ip", "-o", "link", "show", "dev", self.tag + h[0]],
                                      capture_output=True, text=True).stdout for h in ("flight", "ground")]
             if all("LOWER_UP" in st and "state UP" in st for st in states):
                 return
@@ -61,31 +61,32 @@ class TwoHosts:
         else the loss alone, by an nftables rule (numgen random) on each end, since no other kernel facility delays
         packets. Returns what was applied: (loss %, delay ms)."""
         self.clear_impairment()
-        netem = all(subprocess.run(["tc", "-n", self.ns[h], "qdisc", "add", "dev", self.tag + h[0], "root", "netem",
+        netem = all(subprocess.run([*self.prefix(h), "tc", "qdisc", "add", "dev", self.tag + h[0], "root", "netem",
                                     "loss", f"{loss_percent}%", "delay", f"{delay_ms}ms"],
                                    capture_output=True).returncode == 0 for h in ("flight", "ground"))
         if netem:
             return loss_percent, delay_ms
         self.clear_impairment()
         for host in ("flight", "ground"):
-            ns, dev = self.ns[host], self.tag + host[0]
-            sh("ip", "netns", "exec", ns, "nft", "add", "table", "inet", "gnc_link")
-            sh("ip", "netns", "exec", ns, "nft", "add", "chain", "inet", "gnc_link", "out",
+            dev = self.tag + host[0]
+            sh(*self.prefix(host), "nft", "add", "table", "inet", "gnc_link")
+            sh(*self.prefix(host), "nft", "add", "chain", "inet", "gnc_link", "out",
                "{ type filter hook output priority 0; }")
-            sh("ip", "netns", "exec", ns, "nft", "add", "rule", "inet", "gnc_link", "out", "oifname", dev,
+            sh(*self.prefix(host), "nft", "add", "rule", "inet", "gnc_link", "out", "oifname", dev,
                "numgen", "random", "mod", "100", "<", str(loss_percent), "drop")
         return loss_percent, 0
 
     def clear_impairment(self):
         for host in ("flight", "ground"):
-            subprocess.run(["tc", "-n", self.ns[host], "qdisc", "del", "dev", self.tag + host[0], "root"],
+            subprocess.run([*self.prefix(host), "tc", "qdisc", "del", "dev", self.tag + host[0], "root"],
                            capture_output=True)
-            subprocess.run(["ip", "netns", "exec", self.ns[host], "nft", "delete", "table", "inet", "gnc_link"],
+            subprocess.run([*self.prefix(host), "nft", "delete", "table", "inet", "gnc_link"],
                            capture_output=True)
 
     def prefix(self, host):
-        """The argv prefix that runs a command on `host`."""
-        return ["ip", "netns", "exec", self.ns[host]]
+        """The argv prefix that runs a command on `host`: its network namespace only. Not `ip netns exec` (nor
+        `ip -n`), which also makes a mount namespace and fails where / is not a mount point (a chroot)."""
+        return ["nsenter", f"--net=/run/netns/{self.ns[host]}"]
 
     def __exit__(self, *exc):
         for p in self.procs:
@@ -96,11 +97,11 @@ class TwoHosts:
             subprocess.run(["ip", "netns", "del", ns], stderr=subprocess.DEVNULL)
 
     def start(self, host, argv, log):
-        p = subprocess.Popen(["ip", "netns", "exec", self.ns[host], *argv], stdout=log, stderr=subprocess.STDOUT,
+        p = subprocess.Popen([*self.prefix(host), *argv], stdout=log, stderr=subprocess.STDOUT,
                              stdin=subprocess.DEVNULL, start_new_session=True)
         self.procs.append(p)
         return p
 
     def run(self, host, argv, timeout_s, env=None):
-        return subprocess.run(["ip", "netns", "exec", self.ns[host], *argv], capture_output=True, text=True,
+        return subprocess.run([*self.prefix(host), *argv], capture_output=True, text=True,
                               timeout=timeout_s, stdin=subprocess.DEVNULL, env=env)

@@ -224,26 +224,12 @@ inline std::set<std::string> readers_to_wait_for(const Bus& bus, std::set<std::s
   return services;
 }
 
-// Whether a participant of `wanted` without a reader matched to `writer` is on the domain all the same (secured:
-// discovered and not refused, so still authenticating or matching): its reader is coming, only late -- over a lossy
-// link a handshake takes several resends. Insecure, nobody can be told apart: false.
-template <typename W>
-bool unmatched_reader_is_coming(const Bus& bus, const W& writer, const std::set<std::string>& wanted) {
-  const auto* peers = bus.peer_authentication();
-  if (!peers) return false;
-  std::set<std::string> matched;
-  for (const auto& prefix : writer.matched_reader_participants()) matched.insert(peers->name_of(prefix));
-  const auto present = peers->present();
-  return std::any_of(wanted.begin(), wanted.end(),
-                     [&](const std::string& n) { return !matched.contains(n) && present.contains(n); });
-}
-
 // Waits until every one of `services`, and of `observers` on the domain (readers_to_wait_for, re-evaluated as peers
 // are discovered), has a reader matched to `writer`, and the set of participants to wait for has not changed for
 // `settle` (a new participant discovers its peers one by one: under load an observer's announcement can come after
 // every service has matched, and a volatile sample written then is missing from the recording); or until the number
-// of matched readers has not changed for `stable_for` while no missing participant is on the domain (a reader that
-// does not come: a service is down); or at most `bound`. Returns whether all matched. For a writer of volatile samples read by several participants, each matching
+// of matched readers has not changed for `stable_for` (a reader that does not come: a service is down); or at most
+// `bound`. Returns whether all matched. For a writer of volatile samples read by several participants, each matching
 // on its own handshake: written too early, a sample is lost for the reader that had not matched yet.
 template <typename W>
 bool wait_for_named_readers(const Bus& bus, const W& writer, const std::set<std::string>& services,
@@ -259,7 +245,6 @@ bool wait_for_named_readers(const Bus& bus, const W& writer, const std::set<std:
     if (auto w = readers_to_wait_for(bus, services, observers); w != wanted) wanted = std::move(w), wanted_since = now;
     const bool all = readers_matched(bus, writer, wanted, wanted.size());
     if (all && now - wanted_since >= settle) return true;
-    if (!all && unmatched_reader_is_coming(bus, writer, wanted)) stable_since = now;
     if ((!all && now - stable_since >= stable_for) || now - start >= bound) return all;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (writer.matched() != matched) {

@@ -92,14 +92,13 @@ bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds ma
   // volatile command written before its service's reader matched is lost for it -- and for the recorder, when it
   // runs, which then has no record of it. So write once every one of them has matched (secured: by name, so the
   // recorder's reader does not stand in for a service's); failing that (a service is down), once the count has
-  // been stable for a while with none of the missing ones on the domain; at the latest after the bound, long enough
-  // for a handshake over a lossy ground link (20 % loss: several resends). Without the topology only the stability
-  // rule applies (a name no peer has).
+  // been stable for a while; at the latest after the bound. Without the topology only the stability rule applies
+  // (a name no peer has).
   const auto readers = command_readers();
   const bool known = !readers.services.empty();
   const auto services = known ? readers.services : std::set<std::string>{"(topology unreadable)"};
   const bool all = bus::wait_for_named_readers(bus_, *command_writer_, services, readers.observers,
-                                               std::chrono::milliseconds(known ? 3000 : 750), std::chrono::seconds(20));
+                                               std::chrono::milliseconds(known ? 3000 : 750), std::chrono::seconds(8));
   if (known && !all)
     std::cerr << "gnc-ground: warning: sending with " << command_writer_->matched() << " ground/command readers matched, not "
               << "every service of the topology among them (a service is down or not yet authenticated)" << std::endl;

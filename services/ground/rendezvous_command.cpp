@@ -170,7 +170,7 @@ int run_rendezvous(const RendezvousOptions& o) {
   } catch (const std::exception&) {
   }
   bus::wait_for_named_readers(bus, writer, planners, observers, std::chrono::milliseconds(3000),
-                              std::min(left(), std::chrono::milliseconds(20000)));
+                              std::min(left(), std::chrono::milliseconds(8000)));
   // The planner's strategy writer matches our reader at about the same time (discovery is not instant).
   reader.wait_for_writers(1, std::min(left(), std::chrono::milliseconds(2000)));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));

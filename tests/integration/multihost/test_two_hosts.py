@@ -42,8 +42,8 @@ class TwoHostCase(Case):
         self.launch_prefix = self.hosts.prefix("flight")
         self.ground_prefix = self.hosts.prefix("ground")
         self.ground_transport = ["--udp-interface", a["ground"], "--peer", a["flight"]]
-        # gnc-ground waits up to 20 s for every service's reader (a handshake over the lossy link): a command is
-        # only deemed lost, and sent again, after that.
+        # A command is deemed lost, and sent again with the same id, only after 30 s without an ack: a handshake
+        # over the lossy link takes several resends.
         self.lost_after_s = 30.0
         self.flight_args = ["--host", "flight", "--address", f"flight={a['flight']}", "--address",
                             f"ground={a['ground']}"]
@@ -105,8 +105,7 @@ def case_two_hosts(c):
                             "--start", "now", "--wait"], cmd, timeout_s=300)
     check(rc == 0, f"the eigenaxis maneuver commanded from the ground host exited {rc}, expected 0 (COMPLETED)")
     check_lifecycle(acks_of(out, cmd), cmd)
-    # A first send can still miss a service whose endpoints have not matched the new ground participant within
-    # gnc-ground's 20-s bound (seen about once in six commands at 20 % loss): the same id is then sent again, which the
+    # A first send can still miss a service whose endpoints have not matched the new ground participant in time (seen about once in six commands at 20 % loss): the same id is then sent again, which the
     # services take once (they drop a duplicate id), so each command is executed exactly once -- checked above.
     log(f"{c.resends} of 6 commands needed a second send over the lossy link")
     c.hosts.clear_impairment()

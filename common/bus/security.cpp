@@ -87,6 +87,14 @@ std::string readable_file_uri(const fs::path& path, const std::string& what) {
 // initial peers are sent to the metatraffic port of every id in [0, kParticipantIdRange).
 constexpr std::uint32_t kParticipantIdRange = 120;
 
+eprosima::fastrtps::rtps::Locator_t udp_locator(const std::array<unsigned char, 4>& ipv4) {
+  eprosima::fastrtps::rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ipv4[0], ipv4[1], ipv4[2], ipv4[3]);
+  locator.port = 0;  // Fast DDS fills in the metatraffic port of the participant id (initial peers: every id in range)
+  return locator;
+}
+
 // A discovery-server client: participants announce themselves to the servers only, which relay what each one
 // needs; a client of every server, so that discovery survives the loss of any one (each server knows every client).
 void use_discovery_servers(const std::vector<std::string>& servers, eprosima::fastdds::dds::DomainParticipantQos& qos) {
@@ -101,21 +109,11 @@ void use_discovery_servers(const std::vector<std::string>& servers, eprosima::fa
     RemoteServerAttributes server;
     // `fastdds discovery -i N` serves under the default prefix of id N: the position in the list is that id.
     eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id), server.guidPrefix);
-    Locator_t locator;
-    locator.kind = LOCATOR_KIND_UDPv4;
-    IPLocator::setIPv4(locator, a.ipv4[0], a.ipv4[1], a.ipv4[2], a.ipv4[3]);
+    Locator_t locator = udp_locator(a.ipv4);
     locator.port = a.port;
     server.metatrafficUnicastLocatorList.push_back(locator);
     builtin.discovery_config.m_DiscoveryServers.push_back(server);
   }
-}
-
-eprosima::fastrtps::rtps::Locator_t udp_locator(const std::array<unsigned char, 4>& ipv4) {
-  eprosima::fastrtps::rtps::Locator_t locator;
-  locator.kind = LOCATOR_KIND_UDPv4;
-  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ipv4[0], ipv4[1], ipv4[2], ipv4[3]);
-  locator.port = 0;  // Fast DDS fills in the metatraffic port of the participant id (initial peers: every id in range)
-  return locator;
 }
 
 void limit_transports(const BusSecurity& security, eprosima::fastdds::dds::DomainParticipantQos& qos) {

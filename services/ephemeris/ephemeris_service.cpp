@@ -39,6 +39,8 @@ EphemerisService::EphemerisService(runtime::ServiceRuntime& rt, const config::Is
     rt_.counters().restored = true;
     rt_.log().info("resuming after tick " + (last.is_null() ? std::string("none") : std::to_string(last.get<std::uint64_t>())) +
                    ", time scale " + std::to_string(options_.time_scale));
+  } else if (const auto first = static_cast<std::uint64_t>(std::llround(options_.start_t_s * options_.rate_hz)); first > 0) {
+    barrier_.resume_after(first - 1);  // as if the ticks before the start had been flown: none is awaited
   }
   state_writer_ = rt_.writer<gnc::EphemerisState, gnc::EphemerisStatePubSubType>(bus::kEphemerisState);
   const auto answers = [this](const char* peer) {
@@ -207,7 +209,7 @@ int EphemerisService::run() {
     std::ostringstream msg;
     msg << "domain " << rt_.bus().domain_id() << ", " << options_.rate_hz << " Hz, time scale " << options_.time_scale
         << (options_.time_scale == 0.0 ? " (lockstep)" : "") << ", beta at t=0 " << math::rad_to_deg(model_.beta_rad(0.0))
-        << " deg; waiting for " << options_.wait_for_readers << " ephemeris/state readers";
+        << " deg, next tick at t=" << static_cast<double>(barrier_.next_tick()) / options_.rate_hz << " s; waiting for " << options_.wait_for_readers << " ephemeris/state readers";
     rt_.log().info(msg.str());
   }
   const auto start_deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.start_timeout_s));

@@ -41,6 +41,9 @@ struct EphemerisOptions {
   // the LOST only when the process is killed), so that a stopped actuator holds the clock instead of being stepped over.
   double lockstep_timeout_s = 10.0;
   double duration_s = 0.0;         // stop ticking after this sim time (0: never)
+  // Sim time of the first tick (rounded to a tick). The geometry is that of the whole run (the dated epoch, or the
+  // synthetic orbit with noon at t = 0), so a run may start just before the orbit event it is about.
+  double start_t_s = 0.0;
   // Lockstep: tick k+1 needs thermal/status k - lag. The monitor only observes (nothing it publishes feeds the
   // dynamics), so a lag of 1 keeps every run deterministic and the monitor at most one tick behind, while taking
   // its hop off the clock's critical path (bench/graph_rate).

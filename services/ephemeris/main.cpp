@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
                  "the same sample for sample at any N). N ticks must stay within the actuator's 1-s command look-ahead")
       ->check(CLI::Range(0, 32))->capture_default_str();
   app.add_option("--duration-s", options.duration_s, "Stop ticking after this sim time (0: never)")->check(CLI::Range(0.0, 1e9));
+  app.add_option("--start-t-s", options.start_t_s,
+                 "Sim time of the first tick, s (the geometry is the run's: e.g. just before the synthetic orbit's "
+                 "second noon at one orbital period; a restart resumes from its checkpoint instead)")
+      ->check(CLI::Range(0.0, 1e9))->capture_default_str();
   return runtime::service_main(app, argc, argv, "gnc-ephemeris", common, [&](bus::Bus& bus, const config::IssConfig& config) {
     if (!*rate) options.rate_hz = config.control_rate_hz;
     // The planner answers up to N ticks ahead of the vehicle, and the actuator refuses commands more than its

@@ -102,6 +102,11 @@ bool GroundClient::send(gnc::GroundCommand command, std::chrono::milliseconds ma
   if (known && !all)
     std::cerr << "gnc-ground: warning: sending with " << command_writer_->matched() << " ground/command readers matched, not "
               << "every service of the topology among them (a service is down or not yet authenticated)" << std::endl;
+  return resend(std::move(command));
+}
+
+bool GroundClient::resend(gnc::GroundCommand command) {
+  if (!command_writer_) throw std::logic_error("GroundClient: created without the ground/command writer");
   command.header(bus::make_header("gnc-ground", ++seq_, 0.0, 0));
   return command_writer_->write(command);
 }

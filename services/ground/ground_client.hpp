@@ -36,6 +36,8 @@ class GroundClient {
   GroundClient(bus::Bus& bus, Handlers handlers, bool commands = false);
   // Publishes once a reader is matched (waits up to `match_timeout`); false when nobody listens.
   bool send(gnc::GroundCommand command, std::chrono::milliseconds match_timeout);
+  // Writes the command at once (again: same id, so a service that already has it ignores the copy).
+  bool resend(gnc::GroundCommand command);
   // Runs queued callbacks for up to `timeout`.
   void pump(std::chrono::milliseconds timeout) { events_.run_for(timeout); }
   static std::string new_command_id(const std::string& prefix);

@@ -33,6 +33,11 @@ struct Common {
   int domain = 0;
   bool json = false;
   double timeout_s = 300.0;
+  // No ack at all this long after a write: write the same command again. A reader that matched the command writer
+  // after the write (a lossy link, a service restarted meanwhile) never gets a volatile sample that was written
+  // before; the same id makes a second copy harmless. 0: never.
+  double resend_s = 3.0;
+  int max_resends = 5;
   std::string profiles;
   bus::BusSecurity security;  // identity empty: ground-operator to command, viewer to watch
 };
@@ -60,8 +65,10 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
   std::set<std::string> seen;
   std::string last_reason;
   ground::Handlers h;
+  bool acked = false;
   h.ack = [&](const gnc::CommandAck& a) {
     if (a.command_id().to_string() != id) return;
+    acked = true;
     const std::string key = std::string(ground::ack_state_name(a.state())) + "/" + a.header().source().to_string();
     if (!seen.insert(key).second) return;
     print(c, ground::to_json(a), ground::line(a));
@@ -104,8 +111,20 @@ int run_command(const Common& c, gnc::GroundCommand cmd, bool wait) {
     std::cerr << "gnc-ground: no service is listening on ground/command (domain " << c.domain << ")\n";
     return 3;
   }
-  const auto deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(c.timeout_s));
-  while (!result && !runtime::shutdown_requested() && clock_type::now() < deadline) client.pump(std::chrono::milliseconds(50));
+  const auto seconds = [](double s) { return std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(s)); };
+  const auto deadline = clock_type::now() + seconds(c.timeout_s);
+  auto written_at = clock_type::now();
+  int resends = 0;
+  while (!result && !runtime::shutdown_requested() && clock_type::now() < deadline) {
+    client.pump(std::chrono::milliseconds(50));
+    if (!acked && c.resend_s > 0.0 && resends < c.max_resends && clock_type::now() - written_at >= seconds(c.resend_s)) {
+      ++resends;
+      std::cerr << "gnc-ground: no ack for " << id << " " << c.resend_s << " s after writing it: resent (" << resends << " of "
+                << c.max_resends << ")" << std::endl;
+      client.resend(cmd);
+      written_at = clock_type::now();
+    }
+  }
   if (!result) {
     std::cerr << "gnc-ground: timeout after " << c.timeout_s << " s waiting for " << (wait ? "completion" : "acceptance") << " of " << id << '\n';
     return 3;
@@ -321,6 +340,14 @@ void add_timeout(CLI::App* sub, Common& c) {
   sub->add_option("--timeout-s", c.timeout_s, "Wall-clock limit for waiting on acks")->check(CLI::Range(0.1, 86400.0))->capture_default_str();
 }
 
+// Only where gnc-ground itself writes a ground/command and follows its acks (not rendezvous: its request is answered
+// on its own topic).
+void add_resend(CLI::App* sub, Common& c) {
+  sub->add_option("--resend-s", c.resend_s, "Write the command again (same id) when no ack came this long after (0: never)")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  sub->add_option("--max-resends", c.max_resends, "At most this many copies")->check(CLI::Range(0, 100))->capture_default_str();
+}
+
 // CLI11 would read '' as 0 (lockstep): a time scale must be written out, finite, and one the clock takes.
 std::string check_time_scale(const std::string& text) {
   char* end = nullptr;
@@ -343,6 +370,7 @@ void add_command_subcommands(CLI::App& app, Common& c, CommandArgs& a, Subcomman
                        "(exit 1), with a progress line every tenth of the maneuver");
   s.maneuver->add_flag("--accept-ssv", a.accept_ssv, "Fly the plan even if its screening predicts an SSV (otherwise REJECTED)");
   add_timeout(s.maneuver, c);
+  add_resend(s.maneuver, c);
   s.maneuver->add_option("--id", a.id, "Command id (default: generated)");
 
   s.hold = app.add_subcommand("hold", "Hold an LVLH attitude (default: the current one)");
@@ -351,12 +379,14 @@ void add_command_subcommands(CLI::App& app, Common& c, CommandArgs& a, Subcomman
   s.hold->add_flag("--wait", a.wait, "Wait for COMPLETED");
   s.hold->add_option("--id", a.id, "Command id");
   add_timeout(s.hold, c);
+  add_resend(s.hold, c);
 
   s.abort = app.add_subcommand("abort", "Abort the maneuver in progress (the planner holds the current attitude)");
   add_common(s.abort, c);
   s.abort->add_flag("--wait", a.wait, "Wait for COMPLETED");
   s.abort->add_option("--id", a.id, "Command id");
   add_timeout(s.abort, c);
+  add_resend(s.abort, c);
 
   s.ack = app.add_subcommand("ack", "Acknowledge an SSV alarm");
   add_common(s.ack, c);
@@ -364,6 +394,7 @@ void add_command_subcommands(CLI::App& app, Common& c, CommandArgs& a, Subcomman
   s.ack->add_flag("--all", a.ack_all, "Acknowledge every alarm");
   s.ack->add_option("--id", a.id, "Command id");
   add_timeout(s.ack, c);
+  add_resend(s.ack, c);
 
   s.time_scale = app.add_subcommand("time-scale", "Set the simulation time scale (0 = lockstep)");
   add_common(s.time_scale, c);
@@ -372,6 +403,7 @@ void add_command_subcommands(CLI::App& app, Common& c, CommandArgs& a, Subcomman
       ->check(check_time_scale);
   s.time_scale->add_option("--id", a.id, "Command id");
   add_timeout(s.time_scale, c);
+  add_resend(s.time_scale, c);
 }
 
 void add_view_subcommands(CLI::App& app, Common& c, ViewArgs& v, Subcommands& s) {

@@ -101,7 +101,12 @@ def case_browser_frozen_sun(c):
     o = c.orbit
     c.with_console = True
     w = c.watch()
-    c.start_graph()
+    t_graph_started = time.monotonic()
+    # The clock starts 25 min of sim before the first eclipse exit, the flight's start: the page's checks before the
+    # command take ~10-20 s wall, i.e. up to ~1000 s of sim on a fast machine.
+    exit_t = math.ceil(o.noon_to_exit_s * 10) / 10 + 0.1
+    t_clock_start = exit_t - 1500.0
+    c.start_graph(graph=c.graph_starting_at(t_clock_start))
     w.wait_sim_time(5.0, 60)
     base, token = console_url(c)
 
@@ -135,7 +140,6 @@ def case_browser_frozen_sun(c):
         shot(driver, "2-loaded")
 
         # The frozen-sun pitch commanded from the page: 40 min from eclipse exit, so it is all sunlit.
-        exit_t = math.ceil(o.noon_to_exit_s * 10) / 10 + 0.1
         entry = o.period_s + o.noon_to_entry_s
         to = driver.find_element(By.ID, "maneuver-to")
         to.clear()
@@ -213,8 +217,15 @@ def case_browser_frozen_sun(c):
         monitor_min = state["ssv"]["min_window_avg_deg_per_min"]
         check(window and abs(min(window) - monitor_min) < 1e-9,
               f"decimated curve minimum {min(window) if window else None} vs the monitor's {monitor_min}")
-        sim_span = state["sim"]["t_s"]
-        check(len(state["series"]) <= sim_span / 5.0 + 200, f"{len(state['series'])} chart points for {sim_span:.0f} s of sim: not decimated")
+        # A chart point closes when its bin spans 5 sim s or 0.25 wall s (common/console/console_model.hpp), so the
+        # console's points are at most sim span / 5 + its wall lifetime / 0.25 (+1 open). The wall term matters when a
+        # loaded machine runs the sim below 20 sim s per wall s; undecimated, it would carry every control-rate (>= 1 Hz) sample.
+        sim_span = state["sim"]["t_s"] - t_clock_start
+        wall_span = time.monotonic() - t_graph_started
+        bound = sim_span / 5.0 + wall_span / 0.25 + 2
+        check(len(state["series"]) <= bound and len(state["series"]) < sim_span / 2.0,
+              f"{len(state['series'])} chart points for {sim_span:.0f} s of sim in {wall_span:.0f} wall s "
+              f"(bound {bound:.0f}): not decimated")
         log(f"{len(state['series'])} chart points for {sim_span:.0f} sim s; curve minimum {min(window):.4f} deg/min = monitor's")
         # The bad day: the console SIGKILLed. The launcher restarts it; the open page reconnects by itself (its sim time
         # moves again), the alarms come back from the bus's durable history, and the operator's token still commands.

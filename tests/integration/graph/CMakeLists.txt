@@ -9,16 +9,16 @@ foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_re
 endforeach()
 # eigenaxis: 93 min of flight, ~220 s wall on a loaded machine (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.eigenaxis PROPERTIES TIMEOUT 450)
-# OPM: waits for the next orbit noon (93 min of sim time) and flies 93 min, plus the solves (see WATCHDOG_OVERRIDE_S)
+# OPM: the clock starts 30 min of sim before the second orbit noon; the solves, then 93 min of flight (WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
-# frozen-sun: 93 min of sim time to orbit noon, then ~20 min to the actual alarm (see WATCHDOG_OVERRIDE_S)
+# frozen-sun: the clock starts 10 min of sim before orbit noon, then ~20 min to the actual alarm and 40 min of flight
 set_tests_properties(graph.frozen_sun_alarm PROPERTIES TIMEOUT 450)
 # The main job's default scenario (deploy/scenarios/default.sh), start to summary
 set_tests_properties(graph.scenario_default PROPERTIES TIMEOUT 600)
-# TCOPM at beta -75: waits one orbit + 25 min of sim time for its start and flies 93 min (see WATCHDOG_OVERRIDE_S)
+# TCOPM at beta -75: the clock starts 60 min of sim before the maneuver (the cold solve), which flies 93 min
 set_tests_properties(graph.tcopm PROPERTIES TIMEOUT 900)
-# The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of the eigenaxis maneuver, each case on
-# its own domain (FAULT_DOMAINS); about 2 min wall each.
+# The bad day (test_faults.py): SIGKILL / SIGSTOP of real services at 40 % of a 30-min eigenaxis maneuver, each case
+# on its own domain (FAULT_DOMAINS); about 1 min wall each.
 foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuator_and_planner
              stop_actuator stop_planner stop_ephemeris stop_thermal hang_actuator hang_planner thermal_kill_alarm
              kill_planner_while_planning)
@@ -27,7 +27,7 @@ foreach(case kill_actuator kill_planner kill_ephemeris kill_thermal kill_actuato
                    --bin-dir $<TARGET_FILE_DIR:gnc-ground> --repo ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults.${case} PROPERTIES LABELS integration TIMEOUT 310 PROCESSORS 2)
 endforeach()
-# The same kills during an OPM flight: 93 min of sim time to orbit noon, the solve, 93 min of flight (WATCHDOG_OPM_S)
+# The same kills during an OPM flight: 30 min of sim time to orbit noon, the solve, 93 min of flight (WATCHDOG_OPM_S)
 foreach(case opm_kill_planner opm_kill_actuator)
   add_test(NAME faults.${case}
            COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.py ${case}

@@ -37,9 +37,9 @@ DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_re
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
 WATCHDOG_OVERRIDE_S = {"eigenaxis": 420,   # 93 min of flight: ~220 s wall on a loaded machine, where the recorder paces the clock
-                       "frozen_sun_alarm": 420,   # 93 min of sim time to noon + 20 min to the alarm: slow when loaded
-                       "opm": 420,   # two 93-min spans of sim time (wait for noon, fly): ctest TIMEOUT 450
-                       "tcopm": 870,  # 118 min of sim time to the start, 93 min of flight: ctest TIMEOUT 900
+                       "frozen_sun_alarm": 420,   # 10 min of sim time to noon + 40 min of flight: slow when loaded
+                       "opm": 420,   # 30 min of sim time to noon (the solves), a 93-min flight: ctest TIMEOUT 450
+                       "tcopm": 870,  # 60 min of sim time to the start (the solve), 93 min of flight: ctest TIMEOUT 900
                        "scenario_default": 570}  # 93 min + up to an orbit to noon + 40 min, the waits: ctest 600
 EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines
 LOST_AFTER_S = 8.0        # wall seconds without any ack before a command counts as lost (see Case.command)
@@ -215,9 +215,17 @@ class Case:
             json.dump(graph, f)
         return path
 
-    def graph_with_ephemeris_beta(self, beta_deg):
-        """A copy of default.json in the temp dir whose ephemeris builds the synthetic geometry at beta_deg."""
-        return self.graph_with_ephemeris_args({"--beta-deg": str(beta_deg)}, "graph_beta.json")
+    def graph_starting_at(self, t_s, beta_deg=None):
+        """A copy of default.json whose clock's first tick is at sim time t_s (gnc-ephemeris --start-t-s; the
+        synthetic orbit keeps noon at t = 0): a flight about an orbit event skips the orbit up to it."""
+        options = {"--start-t-s": f"{t_s:.1f}"}
+        if beta_deg is not None:
+            options["--beta-deg"] = str(beta_deg)
+        return self.graph_with_ephemeris_args(options, "graph_start.json")
+
+    def graph_starting_before_noon(self, lead_s, beta_deg=None, orbits=1):
+        """graph_starting_at `lead_s` before the synthetic orbit's noon number `orbits` (noon 0 is at t = 0)."""
+        return self.graph_starting_at(orbits * self.orbit.period_s - lead_s, beta_deg)
 
     def graph_with_ephemeris_args(self, options, file_name):
         """A copy of default.json in the temp dir whose ephemeris has these options (set or replaced)."""
@@ -461,11 +469,12 @@ class Case:
     def command(self, watch, args, cmd_id, timeout_s=60):
         """Runs `gnc-ground --json --timeout-s T ARGS --id ID` and returns (exit code, its JSON lines).
 
-        gnc-ground sends once the first ground/command reader has matched; under load the reader of the
-        service the command is for may not have matched yet and the (volatile) command is lost: no ack ever
-        comes (a gnc-ground bug, reported). Such a command is sent again with the *same* id after LOST_AFTER_S
-        wall seconds without any ack in the background watch, up to ATTEMPTS sends -- safe, since duplicate ids
-        are ignored (docs/design.md §11) -- and every resend is logged."""
+        A volatile command written before the reader of its service matched never reaches it (under load, or
+        over a lossy link). gnc-ground writes it again itself, same id, after 3 s without any ack (--resend-s;
+        its "resent" lines are logged below with its output). Should that not be enough, the command is sent
+        again from a new gnc-ground with the *same* id after LOST_AFTER_S wall seconds without any ack in the
+        background watch, up to ATTEMPTS sends -- safe, since duplicate ids are ignored (docs/design.md §11) --
+        and every such resend is logged."""
         argv = self.ground_argv(*args, "--id", cmd_id, timeout_s=timeout_s)
         for attempt in range(1, ATTEMPTS + 1):
             self.seq += 1

@@ -2,17 +2,19 @@
 """The bad day, on the real service graph: single and double service faults during a maneuver must not lose the
 vehicle, the maneuver, a command or an alarm.
 
-Each case flies the 93-min eigenaxis +XVV -> -XVV at beta = 0 in lockstep (as graph.eigenaxis) and, at 40 % of it,
-SIGKILLs or SIGSTOPs real service processes. Then, as for the same run without the fault:
+Each case flies the eigenaxis +XVV -> -XVV at beta = 0 in lockstep (as graph.eigenaxis, but in 30 min rather than 93:
+the fault path is the same, at a third of the wall time) and, at 40 % of it, SIGKILLs or SIGSTOPs real service
+processes. Then, as for the same run without the fault:
 - the launcher restarts the service (kill: <= 2 s wall from the fault to the new process; stop (SIGSTOP) and hang
   (the logic loop stopped by the fault-injection hook while the DDS threads run): the monitor reports it LOST within
   2 s -- the writers' 1-s liveliness lease -- and the launcher SIGKILLs and restarts it within 5 s);
 - the maneuver COMPLETES (each lifecycle state exactly once: nothing lost or re-executed) with the measured final
   attitude <= 0.5 deg from -XVV; propellant within 5 % of the plan's prediction (graph.eigenaxis flies +0.7 %);
 - no attitude jump: every attitude line of the flight tracks the reference within 0.5 deg (a simulator restarted
-  from its initial attitude would be ~56 deg off at 40 %), and the propellant counter never decreases;
+  from its initial attitude would be ~70 deg off at 40 %), and the propellant counter never decreases;
 - the lockstep clock never timed out on a tick (a restarted peer answers the tick in flight at once).
-opm_kill_planner / opm_kill_actuator fly the OPM of graph.opm (from orbit noon) with the same fault at 40 %.
+opm_kill_planner / opm_kill_actuator fly the OPM of graph.opm (from orbit noon, the clock started OPM_LEAD_S before it)
+with the same fault at 40 %.
 thermal_kill flies the frozen-sun pitch instead, so that an alarm exists before the fault: after the restart the
 alarm is still listed (`gnc-ground alarms`) and is acknowledged by its old id.
 
@@ -37,7 +39,7 @@ FAULT_DOMAINS = {"kill_actuator": 61, "kill_planner": 62, "kill_ephemeris": 63, 
                  "hang_actuator": 77, "hang_planner": 78}
 g.DOMAINS.update(FAULT_DOMAINS)
 WATCHDOG_S = 290
-WATCHDOG_OPM_S = 420  # the OPM cases wait 93 min of sim time for orbit noon, solve, then fly 93 min: ctest TIMEOUT 450
+WATCHDOG_OPM_S = 420  # the OPM cases start 30 min of sim before orbit noon, solve, then fly 93 min: ctest TIMEOUT 450
 RESTART_RE = r"^\[launcher\] +{name} restarted \(restart \d+, cause: (?P<cause>[^)]*)\): (?P<s>[0-9.]+) s after the fault$"
 
 
@@ -107,18 +109,22 @@ def stop(name, service, how=signal.SIGSTOP):
     return fault
 
 
+EIGENAXIS_MIN = 30  # 6 deg/min on average: well inside the actuators' authority (graph.eigenaxis flies 93 min)
+
+
 def fly_with(c, fault, algorithm="eigenaxis", fault_injection=False):
-    """Flies +XVV -> -XVV in 93 min with `algorithm` (eigenaxis: at once; opm: from the next orbit noon, as
-    graph.opm) and injects `fault` at 40 % of the flight (fault_injection: the services' SIGUSR2 hang hook on)."""
+    """Flies +XVV -> -XVV with `algorithm` (eigenaxis: at once, in EIGENAXIS_MIN; opm: from the next orbit noon in
+    93 min, as graph.opm) and injects `fault` at 40 % of the flight (fault_injection: the SIGUSR2 hang hook on)."""
     if fault_injection:
         c.env["GNC_FAULT_INJECTION"] = "hang-on-sigusr2"
     w = c.watch()
-    c.start_graph()
+    c.start_graph(graph=None if algorithm == "eigenaxis" else c.graph_starting_before_noon(g.OPM_LEAD_S))
     w.wait_sim_time(5.0, 60)
     cmd = c.new_id(algorithm[:3])
     start_at = "now" if algorithm == "eigenaxis" else "orbit-noon"
     # An optimal plan may predict the cone-dwell SSV (the OPM does not constrain it): these cases test faults.
-    rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", algorithm, "--duration-min", "93",
+    duration_min = EIGENAXIS_MIN if algorithm == "eigenaxis" else 93
+    rc, out = c.command(w, ["maneuver", "--to", "-XVV", "--algorithm", algorithm, "--duration-min", str(duration_min),
                             "--start", start_at, "--accept-ssv"], cmd, timeout_s=60)
     g.check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
     if algorithm != "eigenaxis":
@@ -170,9 +176,9 @@ def case_thermal_kill_alarm(c):
     it by its old id; the ack is answered by the restarted monitor."""
     o = c.orbit
     w = c.watch()
-    c.start_graph()
-    w.wait_sim_time(5.0, 60)
     exit_t = (int(o.noon_to_exit_s * 10) + 1) / 10 + 0.1
+    c.start_graph(graph=c.graph_starting_at(exit_t - g.EXIT_LEAD_S))
+    w.wait_sim_time(5.0, 60)
     cmd = c.new_id("fs")
     rc, _ = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--accept-ssv", "--algorithm", "eigenaxis", "--duration-min", "40",
                           "--start", f"t={exit_t:.1f}"], cmd, timeout_s=60)

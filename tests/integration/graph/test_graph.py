@@ -131,6 +131,13 @@ def check_waited_flight(c, flight, cmd, critical):
         check(e["propellant_used_kg"] >= 0.0, f"negative propellant used in {e}")
 
 
+# The clock starts this long before the first eclipse exit for a flight from it (the command is sent at once).
+EXIT_LEAD_S = 600.0
+# The clock starts this long before the second noon for a flight from it that plans at once (an eigenaxis plan and
+# its screening take well under a minute of sim time), instead of flying the first orbit up to it.
+FROZEN_SUN_LEAD_S = 600.0
+
+
 def case_frozen_sun_alarm(c):
     """(b) ypr:0,160,0 in 40 min from orbit noon at beta = 0: the LVLH frame turns at n = 3.87 deg/min about the
     orbit normal, which at +XVV is body -Y; the pitch, 4.4 deg/min about +Y while coasting, cancels most of it, so
@@ -138,7 +145,7 @@ def case_frozen_sun_alarm(c):
     after noon, seen by the background watch; `gnc-ground ack ID` -> COMPLETED and the watch shows ACKNOWLEDGED."""
     o = c.orbit
     w = c.watch()
-    c.start_graph()
+    c.start_graph(graph=c.graph_starting_before_noon(FROZEN_SUN_LEAD_S))
     w.wait_sim_time(5.0, 60)
     frozen = ["maneuver", "--to", "ypr:0,160,0", "--algorithm", "eigenaxis", "--duration-min", "40", "--start",
               "orbit-noon"]
@@ -160,6 +167,8 @@ def case_frozen_sun_alarm(c):
     k = round(noon / o.period_s)
     check(k >= 1 and abs(noon - k * o.period_s) < 30,
           f"orbit-noon start at t={noon} s is not a noon (t=0 is one; period {o.period_s:.1f} s)")
+    check(noon < o.period_s + 30, f"the next noon after the clock's start (t={o.period_s - FROZEN_SUN_LEAD_S:.0f} s) is at "
+          f"t={o.period_s:.0f} s, the plan starts at t={noon}")
     check(plan["rate_ssv"], f"the plan's screening does not predict the frozen-sun rate SSV: {plan['screening']}")
     ready = w.wait_ack(cmd, "PLAN_READY", 10)
     # One notation for one start time (it was "start t=5580" in the plan line and "start t=5.58e+03" in PLAN_READY).
@@ -278,11 +287,11 @@ def case_thermal_restart(c):
     checkpoint (at most a wall second old) and says `rebuilt` with the number of ticks it never saw."""
     o = c.orbit
     w = c.watch()
-    pids0 = c.start_graph()
+    exit_t = math.ceil(o.noon_to_exit_s * 10) / 10 + 0.1       # eclipse exit of the first orbit (t=0 is noon)
+    pids0 = c.start_graph(graph=c.graph_starting_at(exit_t - EXIT_LEAD_S))
     w.wait(f"liveliness of {SERVICES}", lambda ev: all(any(e.get("event") == "liveliness" and e["service"] == s
                                                            and e["alive"] for e in ev) for s in SERVICES), 60)
     w.wait_sim_time(5.0, 60)
-    exit_t = math.ceil(o.noon_to_exit_s * 10) / 10 + 0.1       # eclipse exit of the first orbit (t=0 is noon)
     entry = o.period_s + o.noon_to_entry_s                       # the next eclipse entry
     cmd = c.new_id("tr")
     rc, out = c.command(w, ["maneuver", "--to", "ypr:0,160,0", "--accept-ssv", "--algorithm", "eigenaxis", "--duration-min", "40",
@@ -356,6 +365,11 @@ def ack_index(events, cmd_id, state):
                  and e.get("state") == state), None)
 
 
+# Sim time from the clock's start to the noon of an OPM flight: the cold solve, the abort and the warm re-plan must be
+# done before it (the clock runs on while the planner solves; measured: see case_opm's log line of each solve).
+OPM_LEAD_S = 1800.0
+
+
 def case_opm(c):
     """(e) OPM +XVV -> -XVV in 93 min from orbit noon at beta = 0, lockstep.
 
@@ -372,11 +386,17 @@ def case_opm(c):
     - propellant used <= 0.25 x the eigenaxis figure: the issue's target is <= 0.10 x eigenaxis for the *plan*;
       closed loop, minimum on-times and the controller's corrections of the open-loop-unstable motion add to the
       planned L1 cost (the library measured 1.87 kg flown for 1.16 kg planned, x1.6, i.e. ~0.16 x eigenaxis for a
-      0.10 plan), so 0.25 still demands a four-fold saving over the eigenaxis while tolerating that overhead."""
+      0.10 plan), so 0.25 still demands a four-fold saving over the eigenaxis while tolerating that overhead.
+    The clock starts OPM_LEAD_S before the second noon (gnc-ephemeris --start-t-s): the first attitude line is there,
+    and the flight is the one from that noon."""
     o = c.orbit
     w = c.watch()
-    c.start_graph()
-    w.wait_sim_time(5.0, 60)
+    c.start_graph(graph=c.graph_starting_before_noon(OPM_LEAD_S))
+    first_line = w.wait_sim_time(0.0, 60)
+    t_first = o.period_s - OPM_LEAD_S
+    # (a watch that matched a little late sees its first line later; a clock started at 0 would show t < 120)
+    check(t_first - 0.2 <= first_line["t_s"] <= t_first + 120,
+          f"the first attitude line is at t={first_line['t_s']} s; the clock was to start at t={t_first:.1f} s")
     args = ["maneuver", "--to", "-XVV", "--algorithm", "opm", "--duration-min", "93", "--start", "orbit-noon",
             "--accept-ssv"]
     first = c.new_id("opm")
@@ -513,9 +533,12 @@ def case_optimal_reject_abort(c):
     c.stop_graph()
 
 
+TCOPM_LEAD_S = 3600.0
+
+
 def case_tcopm(c):
-    """(g) TCOPM +XVV -> -XVV in 93 min at beta = -75 deg, starting one orbit + 25 min after the orbit noon at t = 0,
-    lockstep: the documented case of issue 5 where every OPM optimum fails the SSV rate test
+    """(g) TCOPM +XVV -> -XVV in 93 min at beta = -75 deg, starting one orbit + 25 min after the orbit noon at t = 0
+    (the clock starts TCOPM_LEAD_S before that), lockstep: the documented case of issue 5 where every OPM optimum fails the SSV rate test
     (Tcopm.EveryOpmOptimumFailsTheRateTestWhereTheTcopmPassesWithEveryWindowMet asserts that on the library).
 
     Why this geometry: |beta| = 75 deg > beta* = 69.9 deg, so the whole orbit is sunlit and every 20-min window of the
@@ -533,9 +556,11 @@ def case_tcopm(c):
     - no liveliness lost."""
     o = c.orbit
     w = c.watch()
-    c.start_graph(graph=c.graph_with_ephemeris_beta(-75))
-    w.wait_sim_time(5.0, 60)
     start_t = round(o.period_s + 25 * 60.0)
+    # The clock starts TCOPM_LEAD_S before the maneuver rather than at the noon of t = 0: the cold solve runs while
+    # the clock ticks (~1100 s of sim measured on a loaded 2-core machine), and must end before the start.
+    c.start_graph(graph=c.graph_starting_at(start_t - TCOPM_LEAD_S, beta_deg=-75))
+    w.wait_sim_time(5.0, 60)
     cmd = c.new_id("tcopm")
     # At beta = -75 deg the sun re-visits one body cone for more than 20 min: the dwell SSV is predicted and accepted
     # (the TCOPM constrains the rate test only).

@@ -7,6 +7,7 @@
   usage       every tool's usage line names the tool, not the path it was started from
   options     --timeout-s is offered only where acks are waited for; --accept-ssv on maneuver
   offline     gnc-analyze reads recordings without DDS (not linked to Fast DDS) and refuses a file that is not one
+  resend      a command nobody acks is written again with the same id every --resend-s, --max-resends times
   transports  the short-lived participants (gnc-ground, gnc-replay, the test forger) map no Fast DDS shared memory,
               while a service beside them does (why: common/bus/security.hpp)
 
@@ -22,6 +23,7 @@ import time
 EMPTY_DOMAIN = 91  # no test starts services on it
 TRANSPORT_DOMAIN = 92  # the transports case's own domain
 TRANSPORT_REPLAY_DOMAIN = 199  # a replay domain of the topology, used by the transports case only
+RESEND_DOMAIN = 113  # the resend case's own domain
 TOOLS = ("gnc-ground", "gnc-analyze", "gnc-ephemeris", "gnc-actuator-sim", "gnc-thermal-monitor",
          "gnc-attitude-planner", "gnc-rendezvous-planner", "gnc-record", "gnc-test-forger")
 
@@ -185,7 +187,40 @@ def case_transports(b):
             stop(procs)
 
 
-CASES = {"typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options, "offline": case_offline,
+def case_resend(b):
+    """A command nobody acks -- only the recorder, which reads ground/command and answers nothing, is on the domain --
+    is written again with the same id every --resend-s, --max-resends times, each copy said on stderr, and then
+    gnc-ground times out (exit 3). Counted independently of gnc-ground: the copies the recorder stored, spaced by at
+    least the resend interval."""
+    import sqlite3
+    domain = ["--domain", str(RESEND_DOMAIN)]
+    resend_s, copies = 0.5, 3
+    with tempfile.TemporaryDirectory() as tmp:
+        recording = os.path.join(tmp, "commands.db3")
+        record = subprocess.Popen([b("gnc-record"), *domain, "--out", recording, "--state-dir", tmp],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            time.sleep(2.0)  # the recorder's participant up (gnc-ground then waits for its reader to match)
+            code, _, err = run([b("gnc-ground"), *domain, "hold", "--id", "resend-cli-1", "--timeout-s", "4",
+                                "--resend-s", str(resend_s), "--max-resends", str(copies)], timeout=60)
+            print(err.strip())
+            check(code == 3, f"gnc-ground exited {code} without any ack, expected 3 (timeout)")
+            said = [l for l in err.splitlines() if "resent" in l and "resend-cli-1" in l]
+            check(len(said) == copies, f"{len(said)} 'resent' lines, expected {copies}: {err!r}")
+        finally:
+            stop([record])
+        with sqlite3.connect(recording) as db:
+            rows = db.execute("SELECT m.receive_time_ns FROM messages m JOIN topics t ON t.id = m.topic_id "
+                              "WHERE t.name = 'ground/command' ORDER BY m.id").fetchall()
+    times = [r[0] / 1e9 for r in rows]
+    print(f"the recorder stored {len(times)} copies of the command, "
+          f"{[round(b2 - a2, 2) for a2, b2 in zip(times, times[1:])]} s apart")
+    check(len(times) == 1 + copies, f"the recorder stored {len(times)} ground/command samples, expected {1 + copies}")
+    check(all(b2 - a2 >= resend_s - 0.05 for a2, b2 in zip(times, times[1:])),
+          f"copies closer than the resend interval {resend_s} s: {times}")
+
+
+CASES = {"resend": case_resend, "typo": case_typo, "empty": case_empty, "usage": case_usage, "options": case_options, "offline": case_offline,
          "transports": case_transports}
 
 

@@ -11,7 +11,7 @@ endforeach()
 set_tests_properties(graph.eigenaxis PROPERTIES TIMEOUT 450)
 # OPM: the clock starts 30 min of sim before the second orbit noon; the solves, then 93 min of flight (WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
-# frozen-sun: the clock starts 10 min of sim before orbit noon, then ~20 min to the actual alarm and 40 min of flight
+# frozen-sun: the clock starts 20 min of sim before orbit noon, then ~20 min to the actual alarm and 40 min of flight
 set_tests_properties(graph.frozen_sun_alarm PROPERTIES TIMEOUT 450)
 # The main job's default scenario (deploy/scenarios/default.sh), start to summary
 set_tests_properties(graph.scenario_default PROPERTIES TIMEOUT 600)

@@ -37,7 +37,7 @@ DOMAINS = {"eigenaxis": 41, "frozen_sun_alarm": 42, "malformed": 43, "thermal_re
 MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
 WATCHDOG_OVERRIDE_S = {"eigenaxis": 420,   # 93 min of flight: ~220 s wall on a loaded machine, where the recorder paces the clock
-                       "frozen_sun_alarm": 420,   # 10 min of sim time to noon + 40 min of flight: slow when loaded
+                       "frozen_sun_alarm": 420,   # 20 min of sim time to noon + 40 min of flight: slow when loaded
                        "opm": 420,   # 30 min of sim time to noon (the solves), a 93-min flight: ctest TIMEOUT 450
                        "tcopm": 870,  # 60 min of sim time to the start (the solve), 93 min of flight: ctest TIMEOUT 900
                        "scenario_default": 570}  # 93 min + up to an orbit to noon + 40 min, the waits: ctest 600

@@ -131,11 +131,14 @@ def check_waited_flight(c, flight, cmd, critical):
         check(e["propellant_used_kg"] >= 0.0, f"negative propellant used in {e}")
 
 
-# The clock starts this long before the first eclipse exit for a flight from it (the command is sent at once).
-EXIT_LEAD_S = 600.0
-# The clock starts this long before the second noon for a flight from it that plans at once (an eigenaxis plan and
-# its screening take well under a minute of sim time), instead of flying the first orbit up to it.
-FROZEN_SUN_LEAD_S = 600.0
+# The clock starts this long before the first eclipse exit for a flight from it. The command is sent at once, but a new
+# gnc-ground may wait up to 8 s wall for the services' readers (more with a resend), i.e. ~400-800 s of sim at this
+# machine's 50-100 sim s per wall s: 20 min leaves room for that.
+EXIT_LEAD_S = 1200.0
+# The clock starts this long before the second noon for a flight from it that plans at once (a refused command, then
+# the accepted one: two new gnc-grounds; an eigenaxis plan and its screening take a few s of sim), instead of flying
+# the first orbit up to it.
+FROZEN_SUN_LEAD_S = 1200.0
 
 
 def case_frozen_sun_alarm(c):

@@ -9,7 +9,7 @@ foreach(case eigenaxis frozen_sun_alarm malformed thermal_restart opm optimal_re
 endforeach()
 # eigenaxis: 93 min of flight, ~220 s wall on a loaded machine (see WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.eigenaxis PROPERTIES TIMEOUT 450)
-# OPM: the clock starts 30 min of sim before the second orbit noon; the solves, then 93 min of flight (WATCHDOG_OVERRIDE_S)
+# OPM: the clock starts 45 min of sim before the second orbit noon; the solves, then 93 min of flight (WATCHDOG_OVERRIDE_S)
 set_tests_properties(graph.opm PROPERTIES TIMEOUT 450)
 # frozen-sun: the clock starts 20 min of sim before orbit noon, then ~20 min to the actual alarm and 40 min of flight
 set_tests_properties(graph.frozen_sun_alarm PROPERTIES TIMEOUT 450)

@@ -38,7 +38,7 @@ MARKER_VAR = "GNC_GRAPH_TEST_MARKER"
 WATCHDOG_S = 270          # below the ctest TIMEOUT (300 s), so that the cleanup still runs
 WATCHDOG_OVERRIDE_S = {"eigenaxis": 420,   # 93 min of flight: ~220 s wall on a loaded machine, where the recorder paces the clock
                        "frozen_sun_alarm": 420,   # 20 min of sim time to noon + 40 min of flight: slow when loaded
-                       "opm": 420,   # 30 min of sim time to noon (the solves), a 93-min flight: ctest TIMEOUT 450
+                       "opm": 420,   # 45 min of sim time to noon (the solves), a 93-min flight: ctest TIMEOUT 450
                        "tcopm": 870,  # 60 min of sim time to the start (the solve), 93 min of flight: ctest TIMEOUT 900
                        "scenario_default": 570}  # 93 min + up to an orbit to noon + 40 min, the waits: ctest 600
 EVERY_S = 10.0            # sim seconds between the watch's attitude/status lines

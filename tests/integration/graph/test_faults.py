@@ -13,7 +13,7 @@ processes. Then, as for the same run without the fault:
 - no attitude jump: every attitude line of the flight tracks the reference within 0.5 deg (a simulator restarted
   from its initial attitude would be ~70 deg off at 40 %), and the propellant counter never decreases;
 - the lockstep clock never timed out on a tick (a restarted peer answers the tick in flight at once).
-opm_kill_planner / opm_kill_actuator fly the OPM of graph.opm (from orbit noon, the clock started OPM_LEAD_S before it)
+opm_kill_planner / opm_kill_actuator fly the OPM of graph.opm (from orbit noon, the clock started 30 min before it)
 with the same fault at 40 %.
 thermal_kill flies the frozen-sun pitch instead, so that an alarm exists before the fault: after the restart the
 alarm is still listed (`gnc-ground alarms`) and is acknowledged by its old id.
@@ -118,7 +118,7 @@ def fly_with(c, fault, algorithm="eigenaxis", fault_injection=False):
     if fault_injection:
         c.env["GNC_FAULT_INJECTION"] = "hang-on-sigusr2"
     w = c.watch()
-    c.start_graph(graph=None if algorithm == "eigenaxis" else c.graph_starting_before_noon(g.OPM_LEAD_S))
+    c.start_graph(graph=None if algorithm == "eigenaxis" else c.graph_starting_before_noon(g.OPM_ONE_COMMAND_LEAD_S))
     w.wait_sim_time(5.0, 60)
     cmd = c.new_id(algorithm[:3])
     start_at = "now" if algorithm == "eigenaxis" else "orbit-noon"

@@ -369,8 +369,11 @@ def ack_index(events, cmd_id, state):
 
 
 # Sim time from the clock's start to the noon of an OPM flight: the cold solve, the abort and the warm re-plan must be
-# done before it (the clock runs on while the planner solves; measured: see case_opm's log line of each solve).
-OPM_LEAD_S = 1800.0
+# done before it. The clock runs on while the planner solves (measured on a loaded 2-core machine: 252 s of sim for the
+# cold solve, 15 s for the warm one), and each of the three commands is a new gnc-ground that may wait up to 8 s wall
+# for the readers (~400-800 s of sim). OPM_ONE_COMMAND_LEAD_S is for a flight commanded once (test_faults.py).
+OPM_LEAD_S = 2700.0
+OPM_ONE_COMMAND_LEAD_S = 1800.0
 
 
 def case_opm(c):

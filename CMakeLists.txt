@@ -38,12 +38,13 @@ endif()
 
 # Where executables land, so tests and the launcher find them in one place.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(GNC_CONFIG_DIR ${PROJECT_SOURCE_DIR}/deploy/config)
 
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(tools)
 add_subdirectory(services)
+include(GncInstall)
+include(GncPackage)
 
 if(GNC_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 # persist/ holds the checkpoint files and recording/ the bus recordings (file I/O, no DDS), bus/ the DDS layer,
 # runtime/ the service runtime on it.
 add_subdirectory(math)
+add_subdirectory(paths)
 add_subdirectory(snapshot)
 add_subdirectory(cli)
 add_subdirectory(frames)

@@ -31,6 +31,9 @@ packages=(
   gdb
   # a foreign DDS implementation for security.outsiders (Cyclone DDS's ddsperf, no credentials)
   cyclonedds-tools
+  # the Debian package (cpack -G DEB, docs/deployment.md): dpkg-shlibdeps finds its library dependencies and file
+  # tells it which installed files are programs; systemd-analyze verifies its units in the package tests
+  dpkg-dev file systemd
 )
 
 # A debootstrapped root has no /etc/hosts, so "localhost" does not resolve there -- and chromedriver reaches the

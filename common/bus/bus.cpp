@@ -10,11 +10,12 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "paths/data_dir.hpp"
+
 namespace gnc::bus {
 
 std::string default_profiles_path() {
-  if (const char* env = std::getenv("GNC_DDS_PROFILES"); env && *env) return env;
-  return GNC_DEFAULT_DDS_PROFILES;
+  return paths::data_file("GNC_DDS_PROFILES", "dds/profiles.xml");
 }
 
 void report_write_failure(const std::string& topic, std::uint64_t failures_so_far) {

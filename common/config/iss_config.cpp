@@ -6,6 +6,7 @@
 #include <set>
 
 #include "ephemeris/almanac.hpp"
+#include "paths/data_dir.hpp"
 
 namespace gnc::config {
 namespace {
@@ -73,8 +74,7 @@ class Reader {
 }  // namespace
 
 std::string default_config_path() {
-  if (const char* env = std::getenv("GNC_CONFIG"); env && *env) return env;
-  return GNC_DEFAULT_CONFIG;
+  return paths::data_file("GNC_CONFIG", "config/iss.json");
 }
 
 IssConfig parse_config(const json& doc, const std::string& source) {

@@ -44,7 +44,7 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string default_config_path();  // $GNC_CONFIG if set, else the repository's deploy/config/iss.json
+std::string default_config_path();  // $GNC_CONFIG if set, else <prefix>/share/iss-gnc/config/iss.json
 IssConfig load_config(const std::string& path);
 IssConfig parse_config(const nlohmann::json& doc, const std::string& source_name);
 nlohmann::json to_json(const IssConfig& config);

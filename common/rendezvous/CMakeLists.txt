@@ -11,7 +11,7 @@ add_library(gnc_rendezvous STATIC
   bounds.cpp
   optimum.cpp
   propagate.cpp)
-target_include_directories(gnc_rendezvous PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_include_directories(gnc_rendezvous PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common> $<INSTALL_INTERFACE:include/iss-gnc>)
 target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 gnc_warnings(gnc_rendezvous)
 

@@ -2,6 +2,5 @@
 # lifecycle, bounded persistent command de-duplication, checkpoint/restore, liveliness, the run loop, and the
 # topology file the endpoints are checked against. Built on the DDS layer (common/bus) and common/persist.
 add_library(gnc_runtime STATIC ack.cpp fault_injection.cpp health.cpp memory_policy.cpp refusals.cpp service_log.cpp service_options.cpp service_runtime.cpp shutdown.cpp topology.cpp)
-target_link_libraries(gnc_runtime PUBLIC gnc_bus gnc_persist gnc_config CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(gnc_runtime PUBLIC GNC_DEFAULT_TOPOLOGY="${PROJECT_SOURCE_DIR}/deploy/graph/topology.json")
+target_link_libraries(gnc_runtime PUBLIC gnc_bus gnc_persist gnc_config gnc_paths CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 gnc_warnings(gnc_runtime)

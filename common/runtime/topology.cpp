@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "paths/data_dir.hpp"
+
 namespace gnc::runtime {
 namespace {
 
@@ -55,8 +57,7 @@ std::set<std::string> Topology::observers_reading(const std::string& topic) cons
 }
 
 std::string default_topology_path() {
-  if (const char* env = std::getenv("GNC_TOPOLOGY"); env && *env) return env;
-  return GNC_DEFAULT_TOPOLOGY;
+  return paths::data_file("GNC_TOPOLOGY", "graph/topology.json");
 }
 
 Topology load_topology(const std::string& path) {

@@ -42,7 +42,7 @@ struct Topology {
   std::set<std::string> observers_reading(const std::string& topic) const;
 };
 
-std::string default_topology_path();  // $GNC_TOPOLOGY if set, else the repository's deploy/graph/topology.json
+std::string default_topology_path();  // $GNC_TOPOLOGY if set, else <prefix>/share/iss-gnc/graph/topology.json
 // Throws TopologyError naming the file and the key for anything malformed (unknown topic in a list, ...).
 Topology load_topology(const std::string& path);
 

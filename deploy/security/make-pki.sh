@@ -5,7 +5,7 @@
 #   deploy/security/make-pki.sh [DIR]      DIR: first argument, else $GNC_PKI_DIR, else $XDG_STATE_HOME/iss-gnc/pki,
 #                                          else ~/.local/state/iss-gnc/pki (common/bus/security.cpp looks there too)
 #
-# Environment: GNC_TOPOLOGY (default deploy/graph/topology.json), GNC_PKI_EXTRA (a JSON file of test-only identities
+# Environment: GNC_TOPOLOGY (default ../graph/topology.json: deploy/graph/ or <prefix>/share/iss-gnc/graph/), GNC_PKI_EXTRA (a JSON file of test-only identities
 # and topics, see make_permissions.py; for test PKIs in their own directory only), GNC_PKI_CA_DAYS (3650), GNC_PKI_CERT_DAYS (365),
 # GNC_PKI_RENEW_DAYS (30: a certificate expiring within this many days is renewed), GNC_PKI_VERBOSE=1 (also say
 # what was kept). Prints one line per change, nothing when nothing changed; exit 0 on success, 1 on failure.
@@ -27,12 +27,13 @@
 set -euo pipefail
 umask 077
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "$here/../.." && pwd)"
+# deploy/security/ in the source tree, <prefix>/share/iss-gnc/security/ installed (bin/gnc-make-pki links here):
+# either way the topology is in ../graph/.
+here="$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")"
 home="${HOME:-$(getent passwd "$(id -u)" | cut -d: -f6)}"
 state="${XDG_STATE_HOME:-$home/.local/state}"
 dir="${1:-${GNC_PKI_DIR:-$state/iss-gnc/pki}}"
-topology="${GNC_TOPOLOGY:-$repo/deploy/graph/topology.json}"
+topology="${GNC_TOPOLOGY:-$here/../graph/topology.json}"
 ca_days="${GNC_PKI_CA_DAYS:-3650}"
 cert_days="${GNC_PKI_CERT_DAYS:-365}"
 renew_days="${GNC_PKI_RENEW_DAYS:-30}"

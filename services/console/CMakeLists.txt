@@ -2,5 +2,4 @@
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(gnc-console main.cpp console_service.cpp console_http.cpp console_restore.cpp live_feed.cpp)
 target_link_libraries(gnc-console PRIVATE gnc_runtime gnc_console gnc_recording PkgConfig::CPP_HTTPLIB)
-target_compile_definitions(gnc-console PRIVATE GNC_CONSOLE_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")
 gnc_warnings(gnc-console)

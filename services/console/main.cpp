@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "console_service.hpp"
+#include "paths/data_dir.hpp"
 
 int main(int argc, char** argv) {
   using namespace gnc;
@@ -11,7 +12,7 @@ int main(int argc, char** argv) {
   runtime::ServiceOptions common;
   runtime::add_service_options(app, common);
   services::ConsoleOptions options;
-  options.web_root = GNC_CONSOLE_WEB_ROOT;
+  options.web_root = paths::data_dir() / "console" / "web";
   std::string operator_identity = "ground-operator";
   bool view_only = false;
   app.add_option("--listen", options.listen, "HOST:PORT to serve the page on, or auto: 127.0.0.1 and port 8000 + domain")

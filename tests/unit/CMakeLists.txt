@@ -1,4 +1,5 @@
 add_subdirectory(math)
+add_subdirectory(paths)
 add_subdirectory(cli)
 add_subdirectory(frames)
 add_subdirectory(ephemeris)

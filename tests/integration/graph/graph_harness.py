@@ -185,6 +185,8 @@ class Case:
         self.ground_transport = []  # gnc-ground's transport options there (--udp-interface, --peer)
         self.resends = 0           # commands sent again by command() because no ack came
         self.lost_after_s = LOST_AFTER_S
+        self.launcher_exe = os.path.join(self.repo, "deploy", "gnc-launch")   # an installed one in the package test
+        self.graph_file = os.path.join(self.repo, "deploy", "graph", "default.json")
 
     # --- launcher ---
     def default_graph(self):
@@ -192,7 +194,7 @@ class Case:
         with_console. The console is an observer (nothing waits for it) that reads four per-tick streams: on the
         2-core machine it roughly halved the lockstep rate of two graphs running side by side, so only the cases that
         are about it (the console's own, the main job's scenario) carry its cost."""
-        with open(os.path.join(self.repo, "deploy", "graph", "default.json")) as f:
+        with open(self.graph_file) as f:
             graph = json.load(f)
         if not self.with_console:
             graph["services"] = [s for s in graph["services"] if s["name"] != "console"]
@@ -245,7 +247,7 @@ class Case:
         return path
 
     def start_graph(self, *extra, graph=None):
-        argv = [*self.launch_prefix, os.path.join(self.repo, "deploy", "gnc-launch"), "--graph",
+        argv = [*self.launch_prefix, self.launcher_exe, "--graph",
                 graph or self.write_graph(self.default_graph(), "default.json"), "--domain", str(self.domain),
                 "--bin-dir", self.bin_dir, "--log-dir", self.log_dir, "--pid-file", self.pid_file, "--quiet",
                 "--stop-timeout", "5", *extra]
@@ -263,7 +265,11 @@ class Case:
         return pids
 
     def launcher_output(self):
-        return launcher_run.read_text(self.launcher_out)
+        """What the launcher printed, "" before it was started (and in the cases that start no launcher)."""
+        try:
+            return launcher_run.read_text(self.launcher_out)
+        except FileNotFoundError:
+            return ""
 
     def service_log(self, name):
         return launcher_run.read_service_log(self.log_dir, name)

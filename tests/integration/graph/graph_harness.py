@@ -587,6 +587,12 @@ class Watch:
             (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id
              and e.get("state") in ("PLAN_READY", "REJECTED")), None), timeout)
 
+    def wait_end(self, cmd_id, timeout):
+        """A maneuver's last ack: COMPLETED, FAILED or ABORTED, whichever comes."""
+        return self.wait(f"COMPLETED or FAILED of {cmd_id}", lambda ev: next(
+            (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd_id
+             and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), timeout)
+
     def wait_plan(self, plan_id, timeout):
         return self.wait(f"the plan {plan_id}", lambda ev: next(
             (e for e in ev if e.get("event") == "plan" and e["plan_id"] == plan_id), None), timeout)

@@ -136,9 +136,7 @@ def fly_with(c, fault, algorithm="eigenaxis", fault_injection=False):
     g.log(f"40 % of the maneuver: t={at['t_s']} s, yaw {at['yaw_deg']:.1f} deg, {at['propellant_kg']:.3f} kg used")
     before_fault = [e for e in w.events("attitude") if start <= e["t_s"] <= at["t_s"]]
     fault(c, w)
-    done = w.wait(f"COMPLETED or FAILED of {cmd}", lambda ev: next(
-        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
-         and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), 300)
+    done = w.wait_end(cmd, 300)
     g.check(done["state"] == "COMPLETED", f"the maneuver ended {done['state']}: {done.get('reason')}")
     g.check_lifecycle(w.acks(cmd), cmd)
     end = w.wait("attitude after the end", lambda ev: next(

@@ -170,9 +170,7 @@ def fly_eigenaxis(c, w):
                           str(EIGENAXIS_MIN), "--start", "now", "--accept-ssv"], cmd, timeout_s=60)
     g.check(rc == 0, f"maneuver exited {rc}, expected 0 (accepted)")
     plan = w.wait_plan(cmd, 60)
-    done = w.wait(f"COMPLETED or FAILED of {cmd}", lambda ev: next(
-        (e for e in ev if e.get("event") == "ack" and e.get("command_id") == cmd
-         and e.get("state") in ("COMPLETED", "FAILED", "ABORTED")), None), 400)
+    done = w.wait_end(cmd, 400)
     g.check(done["state"] == "COMPLETED", f"the maneuver ended {done['state']}: {done.get('reason')}")
     g.check_lifecycle(w.acks(cmd), cmd)
     end = w.wait("attitude after the end", lambda ev: next(

@@ -22,6 +22,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # readiness and the watchdog of the installed systemd units (sd_notify)
+  libsystemd-dev
   # the operator console (docs/console.md): HTTP server library and the page's chart library; its browser test
   # drives headless Chromium through Selenium
   libcpp-httplib-dev libjs-chart.js chromium chromium-driver python3-selenium

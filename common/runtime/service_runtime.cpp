@@ -6,6 +6,7 @@
 
 #include "runtime/fault_injection.hpp"
 #include "runtime/shutdown.hpp"
+#include "runtime/systemd_notify.hpp"
 
 namespace gnc::runtime {
 namespace {
@@ -181,6 +182,8 @@ std::string ServiceRuntime::authentication_note() {
 
 int ServiceRuntime::run(const Loop& loop) {
   verify_endpoints();
+  SystemdNotifier systemd;
+  systemd.ready();
   while (!shutdown_requested()) {
     if (hang_injected()) {
       log_.warn("fault injection: logic loop hung (SIGUSR2); only SIGKILL ends it");
@@ -205,6 +208,7 @@ int ServiceRuntime::run(const Loop& loop) {
       for (const auto& assert_alive : liveliness_assertions_) assert_alive();
       last_assert_ = now;
     }
+    systemd.alive(now);
     counters_.events_dropped = events_.dropped();
     counters_.duplicates_ignored = duplicates_;
     std::uint64_t misses = 0;
@@ -226,6 +230,7 @@ int ServiceRuntime::run(const Loop& loop) {
     health_->update(loop.state ? loop.state() : "RUNNING", t_s_, counters_,
                     authentication_note_ + (loop.detail ? loop.detail() : ""));
   }
+  systemd.stopping();
   log_.info("shutting down");
   return 0;
 }

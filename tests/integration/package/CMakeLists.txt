@@ -9,3 +9,7 @@ foreach(case relocated installed)
   set_tests_properties(package.${case} PROPERTIES LABELS integration TIMEOUT 450 FIXTURES_REQUIRED gnc_deb
                        SKIP_RETURN_CODE 77 PROCESSORS 2)
 endforeach()
+# The services' sd_notify side of the units (READY, the watchdog, STOPPING), with the test as systemd.
+add_test(NAME package.watchdog COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_watchdog.py
+                                       --bin-dir $<TARGET_FILE_DIR:gnc-ground> --domain 117)
+set_tests_properties(package.watchdog PROPERTIES LABELS integration TIMEOUT 120)

@@ -37,6 +37,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "graph"))
 import graph_harness as g  # noqa: E402
+import dds_shm  # noqa: E402  (tests/integration/support, on the path through graph_harness)
 
 g.DOMAINS.update({"deb": 114, "relocated": 115, "installed": 116})
 SKIP = 77                       # ctest SKIP_RETURN_CODE
@@ -52,6 +53,18 @@ def run(argv, **kw):
     p = subprocess.run(argv, **kw)
     g.check(p.returncode == 0, f"{' '.join(map(str, argv))} exited {p.returncode}:\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
     return p.stdout
+
+
+def dpkg(*args):
+    """dpkg, waiting (up to 5 min) for a lock that another package manager holds -- e.g. a CI image's unattended
+    upgrades at boot -- rather than failing on it."""
+    deadline = time.monotonic() + 300
+    while True:
+        p = subprocess.run(["dpkg", *args], capture_output=True, text=True, timeout=300)
+        if p.returncode == 0 or "lock" not in p.stderr or time.monotonic() > deadline:
+            return p
+        g.log(f"dpkg {' '.join(args)}: {p.stderr.strip().splitlines()[-1]}; trying again in 5 s")
+        time.sleep(5)
 
 
 def deb_path(c):
@@ -359,7 +372,8 @@ def case_installed(c):
     g.check(os.path.isfile(deb), f"no {deb}: the package.deb fixture did not run")
     runner = None
     try:
-        run(["dpkg", "-i", deb], timeout=300)
+        p = dpkg("-i", deb)
+        g.check(p.returncode == 0, f"dpkg -i exited {p.returncode}:\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
         entry = pwd.getpwnam("iss-gnc")
         g.log(f"dpkg -i: installed; user iss-gnc uid {entry.pw_uid}, home {entry.pw_dir}")
         conffiles = run(["dpkg-query", "-W", "-f=${Conffiles}", "iss-gnc"])
@@ -402,8 +416,8 @@ def case_installed(c):
     finally:
         if runner is not None:
             runner.stop_all()
-        purge = subprocess.run(["dpkg", "--purge", "iss-gnc"], capture_output=True, text=True, timeout=300)
-        sweep_shm(c.domain)
+        purge = dpkg("--purge", "iss-gnc")
+        dds_shm.sweep_domain(c.domain)   # the units' services ran outside the launcher, which sweeps it
     g.check(purge.returncode == 0, f"dpkg --purge exited {purge.returncode}: {purge.stderr}")
     for path in ("/usr/bin/gnc-ephemeris", "/usr/share/iss-gnc", "/etc/iss-gnc", STATE_DIR,
                  "/usr/lib/systemd/system/iss-gnc@.service"):
@@ -411,19 +425,6 @@ def case_installed(c):
     g.check(subprocess.run(["getent", "passwd", "iss-gnc"], capture_output=True).returncode != 0,
             "the iss-gnc user is still there after dpkg --purge")
     g.log("dpkg --purge: programs, configuration, state and user removed")
-
-
-def sweep_shm(domain):
-    """The units' services run as another user, outside the launcher that sweeps /dev/shm: the domain's port
-    segments are removed here (those of a process killed before it could)."""
-    lo = 7400 + 250 * domain
-    for f in os.listdir("/dev/shm"):
-        m = re.fullmatch(r"(sem\.)?fastrtps_port(\d+)(_el)?", f)
-        if m and lo <= int(m.group(2)) < lo + 250:
-            try:
-                os.unlink(os.path.join("/dev/shm", f))
-            except OSError:
-                pass
 
 
 CASES = {"deb": case_deb, "relocated": case_relocated, "installed": case_installed}

@@ -30,7 +30,7 @@ install(CODE "file(CREATE_LINK ../${GNC_DATA_SUBDIR}/security/make-pki.sh
 install(FILES deploy/config/iss.json DESTINATION ${GNC_DATA_SUBDIR}/config)
 install(FILES deploy/dds/profiles.xml DESTINATION ${GNC_DATA_SUBDIR}/dds)
 install(FILES deploy/graph/default.json deploy/graph/topology.json deploy/graph/README.md DESTINATION ${GNC_DATA_SUBDIR}/graph)
-install(FILES deploy/launch/placement.py DESTINATION ${GNC_DATA_SUBDIR}/launch)
+install(FILES deploy/launch/placement.py deploy/launch/graph_args.py DESTINATION ${GNC_DATA_SUBDIR}/launch)
 install(PROGRAMS deploy/scenarios/default.sh DESTINATION ${GNC_DATA_SUBDIR}/scenarios)
 install(FILES deploy/scenarios/scenario_events.py DESTINATION ${GNC_DATA_SUBDIR}/scenarios)
 install(PROGRAMS deploy/security/make-pki.sh DESTINATION ${GNC_DATA_SUBDIR}/security)

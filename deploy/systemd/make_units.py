@@ -8,8 +8,8 @@ that both say the same services with the same arguments:
   conffiles                               the package's conffiles: these and graph.env in /etc/iss-gnc
 
 <instance> is the executable's name without its 'gnc-' prefix (gnc-actuator-sim: actuator-sim), which the template
-unit iss-gnc@.service runs as @BINDIR@/gnc-%i. @...@ placeholders are filled in at install time
-(cmake/GncInstallUnits.cmake), when the prefix is known.
+unit iss-gnc@.service runs as @BINDIR@/gnc-%i. @BINDIR@, @SYSCONFDIR@ and @DOCDIR@ are replaced by the install
+prefix's directories at install time, when the prefix is known (cmake/GncInstallUnits.cmake).
 
 usage: make_units.py --graph FILE --out DIR [--set SERVICE.ARG=VALUE ...]
 """
@@ -19,20 +19,16 @@ import os
 import re
 import sys
 
+# deploy/launch in the source tree: the launcher's own rule for --set
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "launch"))
+from graph_args import set_arg  # noqa: E402
+
 STATE_DIR = "/var/lib/iss-gnc"   # StateDirectory=iss-gnc in iss-gnc@.service
 
 
 def fail(msg):
     print(f"make_units.py: {msg}", file=sys.stderr)
     sys.exit(2)
-
-
-def set_arg(args, flag, value):
-    """Replace the value after `flag`, or append `flag value` (the launcher's --set rule)."""
-    if flag in args:
-        args[args.index(flag) + 1] = value
-    else:
-        args += [flag, value]
 
 
 def instance_of(executable):

@@ -88,6 +88,10 @@ def case_record_export(c):
     check(rc == 0, f"the hold after the maneuver exited {rc}, expected 0")
     w.wait(f"the first thermal status of {hold}", lambda ev: next(
         (e for e in ev if e.get("event") == "thermal" and e["maneuver_id"] == hold), None), 60)
+    # The recorder commits every 200 ms, so the bus runs ahead of the file. The actuator's attitude stream reaches the
+    # recorder in order: once a sample flown under the hold is in the file, the whole maneuver is.
+    c.wait_for(f"a sample of {hold} in the recording",
+               lambda: hold in analyze(c, "export", "--recording", path, "--list")["maneuvers"], 30)
     alarm = final_alarm_value(w, cmd)
     last_status = [e for e in w.events("thermal") if e["maneuver_id"] == cmd][-1]
 

@@ -10,6 +10,9 @@ add_library(gnc_rendezvous STATIC
   split.cpp
   bounds.cpp
   optimum.cpp
+  vehicle.cpp
+  finite_burn.cpp
+  flight.cpp
   propagate.cpp)
 target_include_directories(gnc_rendezvous PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common> $<INSTALL_INTERFACE:include/iss-gnc>)
 target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

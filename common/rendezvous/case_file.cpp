@@ -182,7 +182,7 @@ Components default_optimum_components(CaseMode mode) {
 RendezvousCase parse_case(const json& j, const std::string& source) {
   const Reader r(j, source, "");
   r.allow_only({"name", "orbit", "rendezvous", "B", "mode", "kappa", "points", "reference", "search", "split",
-                "optimum", "propagation", "seed", "notes"});
+                "optimum", "propagation", "vehicle", "seed", "notes"});
   RendezvousCase c;
   c.source = source;
   c.name = r.optional_string("name").value_or(source);
@@ -369,6 +369,14 @@ RendezvousCase parse_case(const json& j, const std::string& source) {
       spec.min_altitude_m = h * 1e3;
     }
     c.optimum = spec;
+  }
+  if (r.has("vehicle")) {
+    const Reader v = r.child("vehicle");
+    v.allow_only({"mass_kg", "thrust_n", "isp_s"});
+    c.vehicle.mass_kg = v.optional_number("mass_kg").value_or(c.vehicle.mass_kg);
+    c.vehicle.thrust_n = v.optional_number("thrust_n").value_or(c.vehicle.thrust_n);
+    c.vehicle.isp_s = v.optional_number("isp_s").value_or(c.vehicle.isp_s);
+    v.checked("", [&] { validate_vehicle(c.vehicle); });
   }
   if (r.has("propagation")) {
     const Reader p = r.child("propagation");

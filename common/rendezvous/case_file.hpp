@@ -15,6 +15,7 @@
 #include "rendezvous/reference_orbit.hpp"
 #include "rendezvous/search.hpp"
 #include "rendezvous/split.hpp"
+#include "rendezvous/vehicle.hpp"
 
 namespace gnc::rendezvous {
 
@@ -72,6 +73,7 @@ struct RendezvousCase {
   std::optional<SearchSpec> search;
   std::optional<SplitSpec> split;
   std::optional<OptimumSpec> optimum;
+  Vehicle vehicle{};  // "vehicle": the finite-burn model (vehicle.hpp defaults for missing fields)
   PropagationOptions propagation{};
   bool propagate = true;
 };

@@ -1,6 +1,7 @@
 // Orchestration of a rendezvous case, shared by the CLI and the planner service (case_planner.hpp).
 #include "rendezvous/case_planner.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,27 @@ WeightForm split_form_for(const RendezvousCase& c, const std::string& text) {
 std::string form_name(WeightForm form, int rows) {
   if (form == WeightForm::lateral_in_first) return "16";
   return rows == kAllRows ? "15" : "11";
+}
+
+// A finite-burn plan the inputs make impossible (burns that overlap, a vehicle too light) is reported, not thrown:
+// the impulsive strategy stands on its own.
+CasePlanFinite plan_finite(const RendezvousCase& c, const CasePlanOptions& a, const LinearModel& model,
+                           const Strategy& chosen) {
+  CasePlanFinite f;
+  f.vehicle = c.vehicle;
+  const double n = c.orbit.mean_motion_rad_per_s();
+  try {
+    f.plan = plan_finite_burns(model, chosen, c.b, c.vehicle, n);
+  } catch (const std::invalid_argument& e) {
+    f.error = e.what();
+    return f;
+  }
+  if (c.propagate && a.propagate) {
+    const double u_rdv = c.rendezvous ? c.rendezvous->u_rad : 0.0;
+    f.flown_impulsive = propagate_finite_burns(c.orbit, u_rdv, c.b, f.plan->impulsive_burns, c.vehicle, model, c.propagation);
+    f.flown_corrected = propagate_finite_burns(c.orbit, u_rdv, c.b, f.plan->burns, c.vehicle, model, c.propagation);
+  }
+  return f;
 }
 
 void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptions& a) {
@@ -148,6 +170,7 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
     }
     out.propagations.push_back({out.method, *out.propagation});
   }
+  if (a.finite_burns && !out.chosen.maneuvers.empty()) out.finite = plan_finite(c, a, model, out.chosen);
 }
 
 json maneuvers_json(const Strategy& s, const std::optional<RendezvousPoint>& point) {
@@ -171,6 +194,66 @@ json residual_json(const EquationResidual& r) {
 }
 
 json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json flight_json(const FiniteFlightResult& f) {
+  const PropagationResult& p = f.propagation;
+  return {{"miss_distance_m", p.miss_distance_m},
+          {"relative_speed_mps", p.relative_speed_mps},
+          {"relative_speed_local_mps", p.relative_speed_local_mps},
+          {"min_chaser_altitude_m", p.min_chaser_altitude_m},
+          {"final_mass_kg", f.final_mass_kg},
+          {"spent_dv_mps", f.spent_dv_mps}};
+}
+
+json burns_json(const FiniteBurnPlan& p) {
+  json out = json::array();
+  for (std::size_t i = 0; i < p.burns.size(); ++i) {
+    const FiniteBurn& b = p.burns[i];
+    double impulsive = 0.0;
+    json impulses = json::array();
+    for (int k : p.sources[i]) {
+      impulsive += p.impulsive.maneuvers[std::size_t(k)].dv_mps();
+      impulses.push_back(k + 1);
+    }
+    out.push_back({{"psi_rad", b.psi_rad},
+                   {"T_mps", b.dv_tnw_mps.x()},
+                   {"N_mps", b.dv_tnw_mps.y()},
+                   {"W_mps", b.dv_tnw_mps.z()},
+                   {"dv_mps", b.dv_mps},
+                   {"impulses", impulses},
+                   {"impulsive_dv_mps", impulsive},
+                   {"loss_mps", b.dv_mps - impulsive},
+                   {"duration_s", b.duration_s},
+                   {"arc_deg", math::rad_to_deg(b.arc_rad())},
+                   {"mass_before_kg", b.mass_before_kg},
+                   {"mass_after_kg", b.mass_after_kg},
+                   {"ends_at_rendezvous", b.ends_at_rendezvous}});
+  }
+  return out;
+}
+
+json finite_json(const CasePlanFinite& f) {
+  json out{{"vehicle", {{"mass_kg", f.vehicle.mass_kg}, {"thrust_n", f.vehicle.thrust_n}, {"isp_s", f.vehicle.isp_s}}}};
+  if (!f.plan) {
+    out["error"] = f.error;
+    return out;
+  }
+  const FiniteBurnPlan& p = *f.plan;
+  double longest = 0.0;
+  for (const auto& b : p.burns) longest = std::max(longest, b.duration_s);
+  out["burns"] = burns_json(p);
+  out["impulsive_total_dv_mps"] = p.impulsive.total_dv_mps();
+  out["total_dv_mps"] = p.corrected.total_dv_mps();
+  out["loss_mps"] = p.loss_mps();
+  out["longest_burn_s"] = longest;
+  out["iterations"] = p.iterations;
+  out["solved"] = p.solved;
+  out["impulsive_residual"] = residual_json(p.impulsive_residual);
+  out["residual"] = residual_json(p.residual);
+  if (f.flown_impulsive) out["flown_impulsive"] = flight_json(*f.flown_impulsive);
+  if (f.flown_corrected) out["flown_corrected"] = flight_json(*f.flown_corrected);
+  return out;
+}
 
 }  // namespace
 
@@ -252,6 +335,7 @@ json case_plan_json(const CasePlanResult& r) {
         o.min_linear_altitude_m ? json(*o.min_linear_altitude_m / 1e3) : json(nullptr);
     out["optimum"]["altitude_rows"] = o.altitude_rows;
   }
+  if (r.finite) out["finite_burns"] = finite_json(*r.finite);
   out["method"] = r.method;
   out["maneuvers"] = maneuvers_json(r.chosen, r.rendezvous);
   out["total_dv_mps"] = r.chosen.total_dv_mps();

@@ -29,6 +29,7 @@ struct CasePlanOptions {
   std::optional<double> min_altitude_m;          // overrides the case's floor (with optimal); < 0: none
   std::string kappa;                   // override: zero | j2 | fitted | a number; empty: the case's
   bool propagate = true;               // validation by propagation (if the case asks for it)
+  bool finite_burns = true;            // the chosen strategy as finite burns of the case's vehicle
 };
 
 struct CasePlanSearch {
@@ -65,6 +66,16 @@ struct CasePlanOptimum {
   std::optional<double> min_altitude_m;  // the altitude floor applied, if any
 };
 
+// The chosen strategy flown with finite burns (finite_burn.hpp): its linear-model plan and, when the case is
+// propagated, the nonlinear flights of the impulses' Δv uncorrected and of the corrected burns.
+struct CasePlanFinite {
+  Vehicle vehicle;
+  std::optional<FiniteBurnPlan> plan;
+  std::optional<FiniteFlightResult> flown_impulsive;
+  std::optional<FiniteFlightResult> flown_corrected;
+  std::string error;  // why there is no plan (burns that overlap, the mass spent), else empty
+};
+
 struct CasePlanResult {
   std::string case_name;
   std::string source;
@@ -86,6 +97,7 @@ struct CasePlanResult {
   std::optional<PropagationResult> propagation;  // of the chosen strategy
   // Of every strategy of the run, by method name ("reference", "search", "points_…", "split", "optimal").
   std::vector<std::pair<std::string, PropagationResult>> propagations;
+  std::optional<CasePlanFinite> finite;
   bool propagation_j2 = true;
   std::vector<std::string> messages;  // notes for the reader (one line each)
 };

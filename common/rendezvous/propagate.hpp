@@ -13,7 +13,10 @@
 // strategy, of relative order e + |Δa|/a of the chaser's initial orbit in the along-track distance it corrects.
 #include <Eigen/Dense>
 
+#include <vector>
+
 #include "rendezvous/case_types.hpp"
+#include "rendezvous/finite_burn.hpp"
 #include "rendezvous/linear_model.hpp"
 #include "rendezvous/reference_orbit.hpp"
 
@@ -46,6 +49,20 @@ struct PropagationResult {
 PropagationResult propagate_strategy(const ReferenceOrbit& orbit, double u_rdv_rad, const DeviationVector& b,
                                      const Strategy& strategy, const LinearModel& model,
                                      const PropagationOptions& options = {});
+
+struct FiniteFlightResult {
+  PropagationResult propagation;
+  std::vector<double> spent_dv_mps;  // ∫ F / m dt of each burn, integrated along the flight
+  double final_mass_kg = 0.0;
+};
+
+// The same validation with finite burns (finite_burn.hpp): the chaser's orbit is the one propagate_strategy starts
+// from at the first impulse, coasted back to the first ignition; each burn ignites half its duration before its impulse's time (or its duration before rendezvous if it ends there) and
+// thrusts along its direction in the chaser's local frame, integrated with the mass by RK4 in ≥ 20 steps per burn.
+// Throws std::invalid_argument for no burns, an invalid vehicle or burns that overlap in time.
+FiniteFlightResult propagate_finite_burns(const ReferenceOrbit& orbit, double u_rdv_rad, const DeviationVector& b,
+                                          const std::vector<FiniteBurn>& burns, const Vehicle& vehicle,
+                                          const LinearModel& model, const PropagationOptions& options = {});
 
 // One RK4 step of two-body (+ J2) gravity, exposed for tests.
 OrbitalState rk4_step(const OrbitalState& state, double dt_s, const EarthModel& earth, bool j2);

@@ -68,6 +68,24 @@ void print_json(const gnc::RendezvousStrategy& s) {
   std::cout << fields_json(s).dump() << std::endl;
 }
 
+// The finite-burn summary from the result's JSON (gnc-analyze rendezvous prints the per-burn table).
+void print_finite_burns(const gnc::RendezvousStrategy& s) {
+  const nlohmann::json j = nlohmann::json::parse(s.result_json().to_string(), nullptr, false);
+  if (j.is_discarded() || !j.contains("finite_burns")) return;
+  const auto& f = j["finite_burns"];
+  if (f.contains("error")) {
+    std::cout << "  finite burns              not planned: " << f["error"].get<std::string>() << '\n';
+    return;
+  }
+  std::cout << "  finite burns              F " << fixed3(f["total_dv_mps"].get<double>()) << " m/s (loss "
+            << fixed3(f["loss_mps"].get<double>()) << " m/s" << (f["solved"].get<bool>() ? "" : ", NOT SOLVED")
+            << "), longest burn " << fixed3(f["longest_burn_s"].get<double>()) << " s\n";
+  if (f.contains("flown_corrected")) {
+    std::cout << "  open-loop miss, burns     " << fixed3(f["flown_corrected"]["miss_distance_m"].get<double>() / 1e3)
+              << " km\n";
+  }
+}
+
 void print_table(const gnc::RendezvousStrategy& s) {
   const std::string status = text(s.status());
   std::cout << "Rendezvous strategy " << text(s.request_id()) << ": " << status << '\n';
@@ -81,7 +99,8 @@ void print_table(const gnc::RendezvousStrategy& s) {
             << "  largest burn              " << fixed3(s.max_burn_mps()) << " m/s\n"
             << "  lower bound               " << fixed3(s.lower_bound_mps()) << " m/s\n"
             << "  equation residual         " << s.residual_mps() << " m/s (max row)\n";
-  if (s.miss_km() >= 0.0) std::cout << "  propagated miss           " << fixed3(s.miss_km()) << " km\n";
+  if (s.miss_km() >= 0.0) std::cout << "  open-loop miss            " << fixed3(s.miss_km()) << " km\n";
+  print_finite_burns(s);
   std::cout << "  computed in               " << fixed3(s.compute_s()) << " s\n";
   if (s.reason().size() > 0) std::cout << "  note                      " << text(s.reason()) << '\n';
   std::cout << '\n';

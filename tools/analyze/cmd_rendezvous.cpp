@@ -50,6 +50,41 @@ void print_strategy(const std::string& title, const rdv::Strategy& s, const std:
   std::cout << "  total dv F (seed eq. 3)   " << fixed(s.total_dv_mps(), 3) << " m/s\n";
 }
 
+void print_finite_burns(const nlohmann::json& f) {
+  const auto& v = f["vehicle"];
+  std::cout << "\nFinite burns (vehicle " << fixed(v["mass_kg"].get<double>(), 0) << " kg, " << fixed(v["thrust_n"].get<double>(), 0)
+            << " N, Isp " << fixed(v["isp_s"].get<double>(), 0) << " s)\n";
+  if (f.contains("error")) {
+    std::cout << "  not planned: " << f["error"].get<std::string>() << '\n';
+    return;
+  }
+  Table t({"#", "psi (rad)", "impulse (m/s)", "finite (m/s)", "loss (m/s)", "duration (s)", "arc (deg)", "mass after (kg)"});
+  int i = 0;
+  for (const auto& b : f["burns"]) {
+    t.add_row({std::to_string(++i), fixed(b["psi_rad"].get<double>(), 3), fixed(b["impulsive_dv_mps"].get<double>(), 3),
+               fixed(b["dv_mps"].get<double>(), 3), fixed(b["loss_mps"].get<double>(), 3),
+               fixed(b["duration_s"].get<double>(), 1), fixed(b["arc_deg"].get<double>(), 2),
+               fixed(b["mass_after_kg"].get<double>(), 1)});
+  }
+  t.print(std::cout);
+  std::cout << "  total dv, finite burns     " << fixed(f["total_dv_mps"].get<double>(), 3) << " m/s (finite-burn loss "
+            << fixed(f["loss_mps"].get<double>(), 3) << " m/s), longest burn " << fixed(f["longest_burn_s"].get<double>(), 1)
+            << " s\n"
+            << (f["solved"].get<bool>() ? ""
+                                        : "  NOT SOLVED: these points cannot carry the corrections as finite burns (see the "
+                                          "corrected residual)\n")
+            << "  linear residual, impulses flown finite  " << fixed(f["impulsive_residual"]["max_abs_mps"].get<double>(), 3)
+            << " m/s (max row); corrected " << fixed(f["residual"]["max_abs_mps"].get<double>(), 6) << " m/s\n";
+  for (const char* key : {"flown_impulsive", "flown_corrected"}) {
+    if (!f.contains(key)) continue;
+    const auto& p = f[key];
+    std::cout << "  open-loop miss, " << (std::string(key) == "flown_impulsive" ? "impulses as burns " : "corrected burns   ")
+              << fixed(p["miss_distance_m"].get<double>() / 1e3, 3) << " km, relative speed local "
+              << fixed(p["relative_speed_local_mps"].get<double>(), 3) << " m/s, lowest altitude "
+              << fixed(p["min_chaser_altitude_m"].get<double>() / 1e3, 1) << " km\n";
+  }
+}
+
 void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
   rdv::RendezvousCase c;
   rdv::CasePlanResult r;
@@ -105,7 +140,7 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
             << " m/s (max row), " << out["residual"]["relative"].get<double>() << " relative\n";
   if (out.contains("propagation")) {
     const auto& p = out["propagation"];
-    std::cout << "  propagated miss (" << (c.propagation.j2 ? "two-body + J2" : "two-body") << ")  "
+    std::cout << "  open-loop miss, impulses (" << (c.propagation.j2 ? "two-body + J2" : "two-body") << ")  "
               << fixed(p["miss_distance_m"].get<double>() / 1e3, 3) << " km, relative speed "
               << fixed(p["relative_speed_mps"].get<double>(), 3) << " m/s inertial, "
               << fixed(p["relative_speed_local_mps"].get<double>(), 3) << " m/s in the local frames, lowest chaser altitude "
@@ -118,6 +153,7 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
     }
     t.print(std::cout);
   }
+  if (out.contains("finite_burns")) print_finite_burns(out["finite_burns"]);
   if (out.contains("alpha_sweep")) {
     std::cout << "\nAlpha sweep (form " << out["alpha_sweep"]["form"].get<std::string>() << ")\n";
     Table t({"alpha", "first part (m/s)", "second part (m/s)", "F (m/s)"});

@@ -93,6 +93,40 @@ plot '{d.name}' u 1:2 w lp t 'first part', '' u 1:3 w lp t 'second part', '' u 1
         os.unlink(d.name)
 
 
+def finite_row(name, r):
+    """One strategy's finite-burn figures (its JSON's finite_burns block)."""
+    f = r["finite_burns"]
+    if "error" in f:
+        return [name, str(len(r["maneuvers"])), "", "", "", "", "", f"not flown: {f['error']}", "", ""]
+    first = f["burns"][0]
+    miss = lambda key: f"{f[key]['miss_distance_m'] / 1e3:.3f}" if key in f else ""
+    solved = "yes" if f["solved"] else f"no: {f3(f['residual']['max_abs_mps'])} m/s left"
+    return [name, str(len(f["burns"])), f"{first['duration_s']:.0f}", f"{first['arc_deg']:.1f}",
+            f"{f['longest_burn_s']:.0f}", f3(f["total_dv_mps"]), f3(f["loss_mps"]), solved, miss("flown_impulsive"),
+            miss("flown_corrected")]
+
+
+def finite_burn_section(fit, splits, opt, floor_txt, motive):
+    """Per case: the 4-impulse strategy, its split and the optimum as finite burns; one row of the cross-case
+    motive table."""
+    v = fit["finite_burns"]["vehicle"]
+    rows = [finite_row("4 impulses at the seed's points", fit)]
+    rows.append([f"optimum, uncapped, {floor_txt}"] + finite_row("", opt)[1:])
+    split = splits[0][3] if splits else None
+    if split is not None:
+        rows.append([f"split α = 0.5, form {split['split']['form']}"] + finite_row("", split)[1:])
+        longest = split["finite_burns"]["longest_burn_s"]
+        first = fit["finite_burns"]["burns"][0]
+        period_min = first["duration_s"] * 360.0 / first["arc_deg"] / 60.0
+        motive.append([fit["case"], f"{period_min:.1f}", f"{first['duration_s']:.0f}",
+                       f"{first['duration_s'] / 60.0 / period_min:.2f}", f"{longest:.0f}",
+                       f3(fit["finite_burns"]["loss_mps"]), f3(split["finite_burns"]["loss_mps"])])
+    return [f"### Finite burns (κ fitted; vehicle {v['mass_kg']:.0f} kg, {v['thrust_n']:.0f} N, Isp {v['isp_s']:.0f} s)",
+            "", "How the burns are flown and what the columns mean: the last section.", "",
+            table(["strategy", "burns", "first burn (s)", "first arc (deg)", "longest burn (s)", "F finite (m/s)",
+                   "loss (m/s)", "solved", "miss stretched (km)", "miss corrected (km)"], rows), ""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--analyze", default=os.path.join(ROOT, "build", "bin", "gnc-analyze"))
@@ -112,6 +146,7 @@ def main():
           "- *residual*: the largest row of A X − B of the seed's printed strategy (m/s): how far the printed table",
           "  is from satisfying the equations with that κ.", ""]
     summary = []
+    motive = []
     for stem, title, ref_key, split_keys in CASES:
         src = os.path.join(ROOT, "tests", "data", "rendezvous", stem + ".json")
         with open(src) as f:
@@ -228,8 +263,32 @@ def main():
                          [[name, f"{q['miss_distance_m'] / 1e3:.3f}", f3(q["relative_speed_mps"]),
                            f3(q["relative_speed_local_mps"]), f"{q['min_chaser_altitude_m'] / 1e3:.1f}"]
                           for name, q in runs]), ""]
+        # Finite burns: the seed's motive for splitting, with the case's vehicle.
+        md += finite_burn_section(fit, splits, opt, floor_txt, motive)
     md += ["## Summary: capped optimum against the seed's split strategies", "",
-           table(["case", "seed table", "seed F (m/s)", "optimum F (m/s)", "difference (m/s)"], summary), ""]
+           table(["case", "seed table", "seed F (m/s)", "optimum F (m/s)", "difference (m/s)"], summary), "",
+           "## Finite burns: the seed's motive, the first burn against its split halves", "",
+           "Each impulse becomes a burn of the case's `vehicle` (else the illustrative ATV-like defaults: 20 t at the "
+           "first burn, 4 × 490 N, Isp 310 s), centred on its application point, thrust held along its direction in "
+           "the local frame; impulses whose burns would overlap merge into one. *F finite* re-solves the burns at "
+           "the same points for their arcs (the linear theory's columns averaged over each arc); the *loss* is its "
+           "excess over the impulses, and *solved* says whether those points can make the corrections at all. "
+           "*Stretched* flies the impulses' Δv as burns uncorrected, *corrected* the re-solved burns; both misses "
+           "are open loop and dominated by the linear theory's own error (the impulses' miss in each case's "
+           "propagation table).", "",
+           "- A burn smears its impulse over the arc θ: the periodic (eccentricity-vector) part of its effect falls "
+           "as sinc(θ/2), so the loss grows with the arc, and halving the first burn cuts it (below).",
+           "- With tangential burns only, F is Σ|T| while the Δa row needs Σ T = B₁ + B₃: when every burn stays "
+           "positive F equals the Δa bound whatever the points, so case 1's split loses nothing; the 4-impulse "
+           "strategy carries a negative burn, which the correction has to grow.",
+           "- The optimum's points were chosen for impulses. Once its neighbouring grid points merge into one burn, "
+           "the remaining points leave little freedom and holding them costs much more than re-optimising the "
+           "points for finite burns would (case 2), or cannot make the corrections at all (case 3).",
+           "- The seed's \"about half an orbital period\": a burn's duration is inversely proportional to the thrust "
+           "(τ ≈ m Δv / F), so on two of the four engines the first burns below last twice as long, 0.3–0.55 of a "
+           "period.", "",
+           table(["case", "orbital period (min)", "4-impulse first burn (s)", "fraction of a period",
+                  "split: longest burn (s)", "4-impulse loss (m/s)", "split loss (m/s)"], motive), ""]
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     with open(a.out, "w") as f:
         f.write("\n".join(md))

@@ -73,9 +73,16 @@ def main():
                 # Validation by propagation of every strategy (reference, base, optimum), same as the CLI.
                 props = {q["strategy"]: q["miss_distance_m"] for q in svc.get("propagations", [])}
                 cli_props = {q["strategy"]: q["miss_distance_m"] for q in cli.get("propagations", [])}
-                print(f"propagated miss (km): " + ", ".join(f"{k} {v / 1e3:.3f}" for k, v in props.items()))
+                print(f"open-loop miss (km): " + ", ".join(f"{k} {v / 1e3:.3f}" for k, v in props.items()))
                 if set(props) != {"reference", "search", "optimal"} or props != cli_props:
                     failures.append(f"propagations: service {props} vs CLI {cli_props}")
+                # The finite burns of the chosen strategy: the same core, so the same figures to the last bit.
+                fb_svc, fb_cli = svc.get("finite_burns"), cli.get("finite_burns")
+                if fb_svc is None or fb_svc != fb_cli:
+                    failures.append(f"finite_burns: service {fb_svc} vs CLI {fb_cli}")
+                else:
+                    print(f"finite burns: {len(fb_svc['burns'])} burns, loss {fb_svc['loss_mps']:.3f} m/s, longest "
+                          f"{fb_svc['longest_burn_s']:.0f} s (service = CLI)")
                 if svc.get("status") != "OK" or svc.get("method") != "optimal":
                     failures.append(f"unexpected status/method: {svc.get('status')} {svc.get('method')}")
 

@@ -164,7 +164,15 @@ INSTANTIATE_TEST_SUITE_P(rendezvous_Cases, CaseFileErrors,
                   "optimum.min_altitude_km: must be below the station's orbit altitude"},
         Malformed{"optimum_floor_text",
                   R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "optimum": {"grid_step_deg": 1, "span_h": 1, "min_altitude_km": "low"}})",
-                  "optimum.min_altitude_km"}),
+                  "optimum.min_altitude_km"},
+        Malformed{"vehicle_zero_thrust", R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "vehicle": {"thrust_n": 0}})",
+                  "vehicle: thrust_n must be finite and > 0"},
+        Malformed{"vehicle_negative_mass", R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "vehicle": {"mass_kg": -1}})",
+                  "vehicle: mass_kg must be finite and > 0"},
+        Malformed{"vehicle_isp", R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "vehicle": {"isp_s": 4000}})",
+                  "vehicle: isp_s must be within [50, 500] s"},
+        Malformed{"vehicle_unknown", R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "vehicle": {"thrust": 400}})",
+                  "vehicle.thrust: unknown field"}),
     MalformedName);
 
 TEST(rendezvous_CaseFile, MissingFile) {

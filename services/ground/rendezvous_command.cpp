@@ -86,6 +86,18 @@ void print_finite_burns(const gnc::RendezvousStrategy& s) {
   }
 }
 
+void print_alpha_sweep(const gnc::RendezvousStrategy& s) {
+  const nlohmann::json j = nlohmann::json::parse(s.result_json().to_string(), nullptr, false);
+  if (j.is_discarded() || !j.contains("alpha_sweep")) return;
+  std::cout << "\nAlpha sweep (form " << j["alpha_sweep"]["form"].get<std::string>() << ")\n";
+  std::printf("%8s %18s %18s %10s\n", "alpha", "first part (m/s)", "second part (m/s)", "F (m/s)");
+  for (const auto& p : j["alpha_sweep"]["points"]) {
+    std::printf("%8.3f %18.3f %18.3f %10.3f\n", p["alpha"].get<double>(), p["first_part_mps"].get<double>(),
+                p["second_part_mps"].get<double>(), p["total_dv_mps"].get<double>());
+  }
+  std::fflush(stdout);
+}
+
 void print_table(const gnc::RendezvousStrategy& s) {
   const std::string status = text(s.status());
   std::cout << "Rendezvous strategy " << text(s.request_id()) << ": " << status << '\n';
@@ -114,6 +126,7 @@ void print_table(const gnc::RendezvousStrategy& s) {
   if (s.maneuver_count() > s.maneuvers().size()) {
     std::cout << "  (" << s.maneuver_count() << " maneuvers in all: see --json)\n";
   }
+  print_alpha_sweep(s);
 }
 
 }  // namespace
@@ -129,6 +142,15 @@ CLI::App* add_rendezvous_subcommand(CLI::App& app, RendezvousOptions& o) {
   sub->add_option("--cap-rev-mps", o.cap_rev_mps, "Cap on each revolution's total for --optimal (m/s)")
       ->check(CLI::Range(1e-6, 1e5))
       ->needs(optimal);
+  sub->add_option("--min-alt-km", o.min_alt_km,
+                  "Lowest chaser altitude for --optimal (km; overrides the case's optimum.min_altitude_km, -1: none)")
+      ->check(CLI::Range(-1.0, 1e5))
+      ->needs(optimal)
+      ->each([&o](const std::string&) { o.floor_given = true; });
+  sub->add_option("--split-form", o.split_form, "Weight-matrix form: 11 (coplanar), 15 or 16 (non-coplanar)")
+      ->check(CLI::IsMember({"11", "15", "16"}));
+  sub->add_option("--alpha-sweep", o.alpha_sweep, "Also sweep alpha over N+1 values in [0, 1] (seed Figs 1-3)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--kappa", o.kappa, "J2 factor: zero, j2, fitted or a value (overrides the case)");
   sub->add_option("--id", o.id, "Request id (default: generated)");
   return sub;
@@ -203,6 +225,10 @@ int run_rendezvous(const RendezvousOptions& o) {
   r.cap_mps(o.cap_mps);
   r.cap_rev_mps(o.cap_rev_mps);
   r.kappa(o.kappa);
+  r.floor_given(o.floor_given);
+  r.min_alt_km(o.min_alt_km);
+  r.split_form(o.split_form);
+  r.alpha_sweep(o.alpha_sweep);
   if (!writer.write(r)) {
     std::cerr << "gnc-ground: error: cannot write rendezvous/request\n";
     return 3;

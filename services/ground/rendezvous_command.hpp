@@ -24,6 +24,10 @@ struct RendezvousOptions {
   double cap_mps = 0.0;       // <= 0: the case's
   double cap_rev_mps = 0.0;   // <= 0: the case's
   std::string kappa;
+  double min_alt_km = 0.0;    // with --min-alt-km: the floor (km; < 0: none)
+  bool floor_given = false;
+  std::string split_form;     // 11 | 15 | 16; empty: the case's / mode's
+  int alpha_sweep = 0;        // > 0: also sweep alpha over N + 1 values
   std::string id;             // request id (default: generated)
 };
 

@@ -24,6 +24,7 @@ constexpr const char* kService = "gnc-rendezvous-planner";
 constexpr std::size_t kReasonBound = 200;
 constexpr std::size_t kResultJsonBound = 32768;
 constexpr std::size_t kManeuverBound = 64;
+constexpr int kAlphaSweepBound = 1000;
 
 // A bad request: REJECTED with this one-line reason.
 struct Rejected : std::runtime_error {
@@ -55,6 +56,19 @@ rdv::CasePlanOptions options_of(const gnc::RendezvousRequest& r) {
   }
   if (o.optimal && o.split_alpha) throw Rejected("request: split and optimal are exclusive");
   o.kappa = r.kappa().to_string();
+  if (r.floor_given()) {
+    if (!std::isfinite(r.min_alt_km())) throw Rejected("request: min_alt_km must be finite");
+    if (!o.optimal) throw Rejected("request: min_alt_km needs optimal");
+    o.min_altitude_m = r.min_alt_km() * 1e3;
+  }
+  o.split_form = r.split_form().to_string();
+  if (!o.split_form.empty() && o.split_form != "11" && o.split_form != "15" && o.split_form != "16") {
+    throw Rejected("request: split_form must be 11, 15 or 16");
+  }
+  if (r.alpha_sweep() < 0 || r.alpha_sweep() > kAlphaSweepBound) {
+    throw Rejected("request: alpha_sweep must be within [0, 1000]");
+  }
+  o.alpha_sweep = r.alpha_sweep();
   return o;
 }
 

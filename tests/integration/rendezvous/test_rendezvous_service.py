@@ -86,6 +86,32 @@ def main():
                 if svc.get("status") != "OK" or svc.get("method") != "optimal":
                     failures.append(f"unexpected status/method: {svc.get('status')} {svc.get('method')}")
 
+        # 1b. The options gnc-analyze has, through the service: the same JSON blocks as the CLI with the same options.
+        case1 = os.path.join(a.data, "atv_case1_coplanar.json")
+        for opts, blocks in ((["--split", "0.5", "--split-form", "11", "--alpha-sweep", "4"],
+                              ("split", "alpha_sweep", "maneuvers", "finite_burns")),
+                             (["--optimal", "--min-alt-km", "-1"], ("optimum", "maneuvers", "propagation"))):
+            rc, out, err = run(ground + ["--case", case1, *opts, "--json"], 180)
+            rc2, out2, err2 = run([a.analyze, "rendezvous", "--case", case1, *opts, "--json"], 180)
+            if rc != 0 or rc2 != 0:
+                failures.append(f"case 1 {' '.join(opts)}: service exit {rc} ({err.strip()}), CLI exit {rc2} "
+                                f"({err2.strip()})")
+                continue
+            svc, cli = json.loads(out.strip().splitlines()[-1]), json.loads(out2)
+            differ = [b for b in blocks if svc.get(b) is None or svc.get(b) != cli.get(b)]
+            print(f"case 1 {' '.join(opts)}: F {svc['total_dv_mps']:.6f} m/s, blocks {', '.join(blocks)} "
+                  f"{'differ: ' + str(differ) if differ else 'equal to the CLI'}")
+            if differ:
+                failures.append(f"case 1 {' '.join(opts)}: {differ} differ from the CLI")
+        if not (svc.get("optimum") or {}).get("min_altitude_km") is None:
+            failures.append(f"--min-alt-km -1 through the service kept a floor: {svc.get('optimum')}")
+        # A split form that does not fit the case: REJECTED with the reason.
+        rc, out, err = run(ground + ["--case", case1, "--split", "0.5", "--split-form", "16", "--json"], 60)
+        reply = json.loads(out.strip().splitlines()[-1]) if out.strip() else {}
+        print(f"form 16 on a coplanar case: exit {rc}, {reply.get('status')}: {reply.get('reason')}")
+        if rc != 1 or reply.get("status") != "REJECTED" or "split-form" not in str(reply.get("reason")):
+            failures.append(f"form 16 on a coplanar case: expected REJECTED naming --split-form, got {rc}: {out} {err}")
+
         # 2. A malformed case: REJECTED with a reason, exit 1, the planner still alive.
         with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as bad:
             bad.write('{"name": "broken", "orbit": ')

@@ -51,10 +51,6 @@ Strategy with_unknowns(Strategy s, const std::vector<Unknown>& unknowns, const E
   return s;
 }
 
-}  // namespace
-
-namespace {
-
 // The burns' arcs and masses, without the overlap check.
 std::vector<FiniteBurn> arcs_of(const Strategy& strategy, const Vehicle& vehicle, double n) {
   std::vector<FiniteBurn> burns;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -145,6 +146,19 @@ TEST(AnalyzeCli, BadInputGetsOneClearLineAndExitCode2) {
   const auto bad_cfg = temp_file("cfg.json", "{\"about\": 1}");
   expect_rejected("--config " + bad_cfg + " config", bad_cfg + ": about: must be a string");
   for (const auto& f : {bad_header, bad_cell, bad_q, bad_t, bad_cfg}) std::filesystem::remove(f);
+}
+
+// A rendezvous case with bad vehicle data: exit 2, one line naming the file and the field.
+TEST(AnalyzeCli, RendezvousBadVehicleNamesTheField) {
+  const std::string base = R"({"orbit": {"alt_km": 460}, "B": [1, 2, 3, 4], "points": [{"psi_rad": 10}, {"psi_rad": 7},
+      {"psi_rad": 3}, {"psi_rad": 0.5}], "vehicle": )";
+  for (const auto& [vehicle, field] : {std::pair{"{\"thrust_n\": 0}", "vehicle: thrust_n"},
+                                       std::pair{"{\"mass_kg\": -20000}", "vehicle: mass_kg"},
+                                       std::pair{"{\"isp_s\": 3000}", "vehicle: isp_s"}}) {
+    const auto path = temp_file("vehicle.json", base + vehicle + "}");
+    expect_rejected("rendezvous --case " + path, path + ": " + field);
+    std::filesystem::remove(path);
+  }
 }
 
 TEST(AnalyzeCli, HelpOnEverySubcommand) {

@@ -145,7 +145,7 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
               << fixed(p["relative_speed_mps"].get<double>(), 3) << " m/s inertial, "
               << fixed(p["relative_speed_local_mps"].get<double>(), 3) << " m/s in the local frames, lowest chaser altitude "
               << fixed(p["min_chaser_altitude_m"].get<double>() / 1e3, 1) << " km\n";
-    Table t({"strategy", "miss (km)", "rel. speed inertial (m/s)", "rel. speed local (m/s)", "lowest alt. (km)"});
+    Table t({"strategy", "open-loop miss (km)", "rel. speed inertial (m/s)", "rel. speed local (m/s)", "lowest alt. (km)"});
     for (const auto& q : out["propagations"]) {
       t.add_row({q["strategy"].get<std::string>(), fixed(q["miss_distance_m"].get<double>() / 1e3, 3),
                  fixed(q["relative_speed_mps"].get<double>(), 3), fixed(q["relative_speed_local_mps"].get<double>(), 3),

@@ -124,7 +124,7 @@ def finite_burn_section(fit, splits, opt, floor_txt, motive):
     return [f"### Finite burns (κ fitted; vehicle {v['mass_kg']:.0f} kg, {v['thrust_n']:.0f} N, Isp {v['isp_s']:.0f} s)",
             "", "How the burns are flown and what the columns mean: the last section.", "",
             table(["strategy", "burns", "first burn (s)", "first arc (deg)", "longest burn (s)", "F finite (m/s)",
-                   "loss (m/s)", "solved", "miss stretched (km)", "miss corrected (km)"], rows), ""]
+                   "loss (m/s)", "solved", "open-loop miss, stretched (km)", "open-loop miss, corrected (km)"], rows), ""]
 
 
 def main():
@@ -258,7 +258,7 @@ def main():
                    "later) fly lower; without the altitude floor the optimum may dive below 0 km. With it the "
                    "propagated lowest altitude stays within the linearisation error (≤ 25 km for these cases, "
                    "tests/unit/rendezvous/optimum_altitude_test.cpp) of the floor.", "",
-                   table(["strategy", "miss (km)", "relative speed inertial (m/s)", "relative speed local (m/s)",
+                   table(["strategy", "open-loop miss (km)", "relative speed inertial (m/s)", "relative speed local (m/s)",
                           "lowest chaser altitude (km)"],
                          [[name, f"{q['miss_distance_m'] / 1e3:.3f}", f3(q["relative_speed_mps"]),
                            f3(q["relative_speed_local_mps"]), f"{q['min_chaser_altitude_m'] / 1e3:.1f}"]

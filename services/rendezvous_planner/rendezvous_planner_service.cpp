@@ -6,6 +6,7 @@
 #include <exception>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -159,11 +160,48 @@ RendezvousPlannerService::RendezvousPlannerService(runtime::ServiceRuntime& rt, 
     } catch (const std::exception& e) {
       rt_.log().error(std::string("checkpoint unusable (") + e.what() + "); request ids forgotten");
     }
+    try {
+      // A checkpoint written before requests were held has none.
+      if (saved->contains("in_hand")) held_ = HeldRequests::from_json(saved->at("in_hand"));
+    } catch (const std::exception& e) {
+      rt_.log().error(std::string("held requests unusable (") + e.what() + "); they are not answered");
+    }
   }
   strategy_writer_ = rt_.writer<gnc::RendezvousStrategy, gnc::RendezvousStrategyPubSubType>(bus::kRendezvousStrategy);
+  resume_held();
   request_reader_ = rt_.reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>(
       bus::kRendezvousRequest, [this](const gnc::RendezvousRequest& r) { on_request(r); });
   worker_ = std::thread([this] { worker_loop(); });
+}
+
+void RendezvousPlannerService::resume_held() {
+  std::vector<std::string> given_up;
+  for (const auto& h : held_.all()) {
+    const std::string id = h.request.request_id().to_string();
+    if (h.starts >= HeldRequests::kMaxStarts) {
+      given_up.push_back(id);
+      continue;
+    }
+    rt_.log().info("request " + id + " resumed after a restart (" + std::to_string(h.starts) + " computation(s) started before)");
+    pending_.push_back(h.request);
+  }
+  for (const auto& id : given_up) {
+    gnc::RendezvousStrategy s;
+    s.request_id(id);
+    s.status("FAILED");
+    s.reason("the planner restarted " + std::to_string(HeldRequests::kMaxStarts) +
+             " times while computing this request; not tried again");
+    s.miss_km(-1.0);
+    on_result(s);
+  }
+}
+
+void RendezvousPlannerService::save_checkpoint() {
+  rt_.checkpoint({{"seen_requests", seen_requests_.to_json()}, {"in_hand", held_.to_json()}});
+}
+
+void RendezvousPlannerService::on_started(const std::string& id) {
+  if (held_.started(id)) save_checkpoint();
 }
 
 RendezvousPlannerService::~RendezvousPlannerService() {
@@ -179,6 +217,14 @@ std::string RendezvousPlannerService::admission_refusal(const gnc::RendezvousReq
   const std::string id = r.request_id().to_string();
   if (id.empty()) return "request_id is empty";
   if (!bus::valid_utf8(id)) return "request_id is not UTF-8";
+  // Checked here, not only by the computation, because an accepted request is checkpointed as JSON text.
+  if (!bus::valid_utf8(r.case_json().to_string())) return "case_json is not UTF-8";
+  if (!bus::valid_utf8(r.kappa().to_string())) return "kappa is not UTF-8";
+  try {
+    (void)options_of(r);
+  } catch (const Rejected& e) {
+    return e.what();
+  }
   {
     std::lock_guard lock(mutex_);
     const std::size_t in_hand = pending_.size() + (busy_with_.empty() ? 0 : 1);
@@ -221,7 +267,8 @@ void RendezvousPlannerService::on_request(const gnc::RendezvousRequest& r) {
   }
   const std::string id = r.request_id().to_string();
   if (!seen_requests_.first_time(id)) return;  // a repeat: its strategy is on the durable topic
-  rt_.checkpoint({{"seen_requests", seen_requests_.to_json()}});
+  held_.add(r);
+  save_checkpoint();
   rt_.log().info("request " + id + " (" + std::to_string(r.case_json().size()) + " bytes of case)");
   {
     std::lock_guard lock(mutex_);
@@ -245,6 +292,7 @@ void RendezvousPlannerService::worker_loop() {
       pending_.pop_front();
       busy_with_ = request.request_id().to_string();
     }
+    rt_.post([this, id = request.request_id().to_string()] { on_started(id); });
     const SandboxResult run = run_sandboxed(request, plan_request, budget_.sandbox, cancelled);
     gnc::RendezvousStrategy s = run.strategy;
     if (run.outcome != SandboxResult::Outcome::kDone) {
@@ -278,6 +326,7 @@ void RendezvousPlannerService::on_result(gnc::RendezvousStrategy s) {
   }
   if (strategy_writer_->write(s)) {
     ++rt_.counters().samples_out;
+    if (held_.answered(id)) save_checkpoint();  // after the write: a crash in between answers it twice, never not
     // Strategies stay available to late joiners for the newest requests only (the writer's instances are bounded).
     for (const auto& old_id : delivered_.finish(id)) {
       gnc::RendezvousStrategy key;

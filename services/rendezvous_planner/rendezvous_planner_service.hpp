@@ -7,7 +7,9 @@
 // (request_sandbox.hpp), so the logic thread keeps reporting health and a shutdown drops a computation at once;
 // the result is handed back to the logic thread (EventQueue) for publication. Before a request is queued it
 // must have a UTF-8 id, fit the grid-point budget (counted from the case's windows, before any is built) and
-// find room in the bounded queue; otherwise it is answered REJECTED with the reason at once.
+// find room in the bounded queue; otherwise it is answered REJECTED with the reason at once. An accepted request
+// is checkpointed until it is answered (held_requests.hpp): a planner killed with requests in hand answers them
+// after its restart.
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -21,6 +23,7 @@
 #include "runtime/finished_instances.hpp"
 #include "runtime/service_runtime.hpp"
 #include "gnc_rendezvousPubSubTypes.h"
+#include "held_requests.hpp"
 #include "request_sandbox.hpp"
 
 namespace gnc::services {
@@ -48,6 +51,10 @@ class RendezvousPlannerService {
   std::string admission_refusal(const gnc::RendezvousRequest& r);
   void reject(const gnc::RendezvousRequest& r, const std::string& reason);
   void on_result(gnc::RendezvousStrategy s);
+  void on_started(const std::string& id);
+  void save_checkpoint();
+  // After a restart: the held requests queued again, in order; those started too often answered FAILED.
+  void resume_held();
   void worker_loop();
 
   runtime::ServiceRuntime& rt_;
@@ -56,6 +63,7 @@ class RendezvousPlannerService {
   std::unique_ptr<bus::Reader<gnc::RendezvousRequest, gnc::RendezvousRequestPubSubType>> request_reader_;
   runtime::FinishedInstances delivered_{64};  // newest delivered strategies kept on the transient-local writer
   persist::CommandDedupe seen_requests_;  // request ids, bounded and checkpointed (a repeat is never recomputed)
+  HeldRequests held_;                     // accepted, not yet answered (logic thread only; checkpointed)
   std::uint64_t seq_ = 0;
 
   // Worker: pending requests, the one being computed.

@@ -1,11 +1,12 @@
 // gnc-test-forger: a buggy or hostile peer that holds a credential (a test-only identity permitted to write the
-// services' input topics, tests/tools/forger_identity.json). Two modes, each printing one JSON summary line:
+// services' input topics, tests/tools/forger_identity.json). Three modes, each printing one JSON summary line:
 //   samples   N forged samples per flight topic (ephemeris/state, attitude/command, attitude/state,
 //             thermal/status, plan/maneuver), cycling through the corruptions below; each topic starts once every
 //             service the topology says reads it has matched, and is paced by acknowledgments, so every sample
 //             reaches every reading service (none overwritten in the KEEP_LAST history)
 //   commands  N malformed ground/command samples through the wire type (ids unique where an id is sent at all),
 //             then waits for ground/ack: per command, the wall time to its first terminal ack
+//   rendezvous hostile rendezvous/request samples, one at a time, each answered (forge_rendezvous.hpp)
 // Built for the tests only; never installed.
 #include <chrono>
 #include <cmath>
@@ -31,6 +32,7 @@
 #include "gnc_groundPubSubTypes.h"
 #include "gnc_planPubSubTypes.h"
 #include "gnc_thermalPubSubTypes.h"
+#include "forge_rendezvous.hpp"
 #include "runtime/service_options.hpp"
 #include "runtime/topology.hpp"
 
@@ -176,6 +178,7 @@ struct Options {
   double match_timeout_s = 20.0;  // how long to wait for the readers (and, commands, the ack writers) to match
   std::string topology_path;      // who reads what: every reading service must match before anything is forged
   bool with_observers = false;    // the observers reading a topic (the recorder) must match too
+  std::string case_path;          // rendezvous: the valid case the forged requests break
 };
 
 // The services (not the ground tool, which a test may or may not run) that the topology says read `topic`, and
@@ -382,7 +385,9 @@ int forge_commands(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"gnc-test-forger: forged samples and malformed ground commands from an authorised peer (tests only)", "gnc-test-forger"};
-  app.add_option("mode", o.mode, "samples | commands")->required()->check(CLI::IsMember({"samples", "commands"}));
+  app.add_option("mode", o.mode, "samples | commands | rendezvous")
+      ->required()
+      ->check(CLI::IsMember({"samples", "commands", "rendezvous"}));
   app.add_option("--domain", o.domain, "DDS domain")->required();
   app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles");
   app.add_option("--count", o.count, "Samples per topic (samples) or commands (commands)")->check(CLI::Range(1L, 1000000L));
@@ -391,12 +396,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 120.0));
   app.add_flag("--with-observers", o.with_observers, "Wait for the observers that read a topic (the recorder) too");
   app.add_option("--topology", o.topology_path, "Topology file (default: $GNC_TOPOLOGY or deploy/graph/topology.json)");
-  app.add_option("--ack-wait-s", o.ack_wait_s, "commands: wall seconds to wait for acks after the last one")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--ack-wait-s", o.ack_wait_s, "commands: wall seconds to wait for acks after the last one; rendezvous: for each answer")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--case", o.case_path, "rendezvous: a valid case file (tests/data/rendezvous)");
   gnc::runtime::add_security_options(app, o.security);
   CLI11_PARSE(app, argc, argv);
   if (o.security.identity.empty()) o.security.identity = "test-forger";
   o.security.shared_memory = false;  // a short-lived peer, like gnc-ground: UDP only
   try {
+    if (o.mode == "rendezvous") {
+      if (o.case_path.empty()) throw std::runtime_error("rendezvous needs --case");
+      return gnc::test_tools::forge_rendezvous({o.domain, o.profiles, o.security, o.case_path, o.match_timeout_s, o.ack_wait_s});
+    }
     return o.mode == "samples" ? forge_samples(o) : forge_commands(o);
   } catch (const std::exception& e) {
     std::cerr << "gnc-test-forger: error: " << e.what() << '\n';

@@ -11,3 +11,9 @@ add_test(NAME rendezvous.budgets
                  --planner $<TARGET_FILE:gnc-rendezvous-planner> --ground $<TARGET_FILE:gnc-ground>
                  --data ${PROJECT_SOURCE_DIR}/tests/data/rendezvous --domain 94)
 set_tests_properties(rendezvous.budgets PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+# kill -9 with requests in hand: they are answered after the restart; one killed three times is given up (~40 s).
+add_test(NAME rendezvous.restart
+         COMMAND ${GNC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_rendezvous_restart.py
+                 --planner $<TARGET_FILE:gnc-rendezvous-planner> --ground $<TARGET_FILE:gnc-ground>
+                 --analyze $<TARGET_FILE:gnc-analyze> --data ${PROJECT_SOURCE_DIR}/tests/data/rendezvous --domain 118)
+set_tests_properties(rendezvous.restart PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)

@@ -352,6 +352,19 @@ def case_fuzz(c):
     escaped = [e["command_id"] for e in w.events("ack") if "\\xFF" in e["command_id"]]
     g.check(escaped, "the watch shows no non-UTF-8 command id escaped (\\xFF)")
 
+    # Hostile rendezvous requests, one at a time: each answered, every bad one REJECTED with its reason.
+    p = subprocess.run([forger, "rendezvous", *dom, "--ack-wait-s", "30", "--case",
+                        os.path.join(c.repo, "tests", "data", "rendezvous", "atv_case1_coplanar.json")],
+                       capture_output=True, text=True, env=c.env, timeout=WATCHDOG_S)
+    g.check(p.returncode == 0, f"the rendezvous forger failed: {p.stderr[-500:]}")
+    rdv = json.loads(p.stdout.strip().splitlines()[-1])
+    g.check(rdv["matched"] and rdv["unanswered"] == 0, f"forged rendezvous requests unanswered: {rdv}")
+    for r in rdv["requests"]:
+        g.log(f"forged rendezvous request {r['what']}: {r.get('status')}: {r.get('reason', '')[:90]}")
+        want = "OK" if r["what"].startswith("legal_") else "REJECTED"
+        g.check(r.get("status") == want and (want == "OK" or r.get("reason")),
+                f"forged rendezvous request {r['what']}: {r.get('status')} ({r.get('reason')}), expected {want}")
+
     # Nobody died, the vehicle never moved, and the operator still commands.
     pids1 = c.pids()
     g.check(all(pids1[n] == pids0[n] for n in pids0), f"a service restarted during the fuzz: {pids0} -> {pids1}")

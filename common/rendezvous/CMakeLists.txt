@@ -13,7 +13,8 @@ add_library(gnc_rendezvous STATIC
   vehicle.cpp
   finite_burn.cpp
   flight.cpp
-  propagate.cpp)
+  propagate.cpp
+  retarget.cpp)
 target_include_directories(gnc_rendezvous PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common> $<INSTALL_INTERFACE:include/iss-gnc>)
 target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 gnc_warnings(gnc_rendezvous)

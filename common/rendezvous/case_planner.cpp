@@ -76,6 +76,15 @@ CasePlanFinite plan_finite(const RendezvousCase& c, const CasePlanOptions& a, co
     const double u_rdv = c.rendezvous ? c.rendezvous->u_rad : 0.0;
     f.flown_impulsive = propagate_finite_burns(c.orbit, u_rdv, c.b, f.plan->impulsive_burns, c.vehicle, model, c.propagation);
     f.flown_corrected = propagate_finite_burns(c.orbit, u_rdv, c.b, f.plan->burns, c.vehicle, model, c.propagation);
+    if (a.retarget) {
+      RetargetOptions ro;
+      ro.predictor = *a.retarget;
+      try {
+        f.retargeted = fly_retargeted(c.orbit, u_rdv, c.b, f.plan->burns, c.vehicle, model, c.propagation, ro);
+      } catch (const std::invalid_argument& e) {
+        f.retarget_error = e.what();
+      }
+    }
   }
   return f;
 }
@@ -232,6 +241,42 @@ json burns_json(const FiniteBurnPlan& p) {
   return out;
 }
 
+json retargeted_json(const RetargetedFlight& r) {
+  json steps = json::array();
+  for (const auto& s : r.steps) {
+    steps.push_back({{"burn", s.burn + 1},
+                     {"psi_rad", s.psi_rad},
+                     {"predicted_before_mps", s.predicted_before_mps},
+                     {"predicted_after_mps", s.predicted_after_mps},
+                     {"change_mps", s.change_mps},
+                     {"iterations", s.iterations}});
+    if (r.predictor == RetargetPredictor::flown) steps.back()["predicted_miss_before_m"] = s.predicted_miss_before_m;
+  }
+  json burns = json::array();
+  for (std::size_t i = 0; i < r.flown.size(); ++i) {
+    const FiniteBurn& b = r.flown[i];
+    burns.push_back({{"psi_rad", b.psi_rad},
+                     {"T_mps", b.dv_tnw_mps.x()},
+                     {"N_mps", b.dv_tnw_mps.y()},
+                     {"W_mps", b.dv_tnw_mps.z()},
+                     {"dv_mps", b.dv_mps},
+                     {"spent_dv_mps", r.spent_dv_mps[i]},
+                     {"duration_s", b.duration_s}});
+  }
+  const PropagationResult& p = r.arrival;
+  return {{"predictor", to_string(r.predictor)},
+          {"miss_distance_m", p.miss_distance_m},
+          {"relative_speed_mps", p.relative_speed_mps},
+          {"relative_speed_local_mps", p.relative_speed_local_mps},
+          {"min_chaser_altitude_m", p.min_chaser_altitude_m},
+          {"planned_dv_mps", r.planned_dv_mps},
+          {"total_dv_mps", r.total_dv_mps},
+          {"dv_increase_percent", 100.0 * r.dv_increase_fraction()},
+          {"final_mass_kg", r.final_mass_kg},
+          {"steps", steps},
+          {"burns", burns}};
+}
+
 json finite_json(const CasePlanFinite& f) {
   json out{{"vehicle", {{"mass_kg", f.vehicle.mass_kg}, {"thrust_n", f.vehicle.thrust_n}, {"isp_s", f.vehicle.isp_s}}}};
   if (!f.plan) {
@@ -252,6 +297,8 @@ json finite_json(const CasePlanFinite& f) {
   out["residual"] = residual_json(p.residual);
   if (f.flown_impulsive) out["flown_impulsive"] = flight_json(*f.flown_impulsive);
   if (f.flown_corrected) out["flown_corrected"] = flight_json(*f.flown_corrected);
+  if (f.retargeted) out["retargeted"] = retargeted_json(*f.retargeted);
+  if (!f.retarget_error.empty()) out["retarget_error"] = f.retarget_error;
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "rendezvous/case_file.hpp"
 #include "rendezvous/optimum.hpp"
 #include "rendezvous/propagate.hpp"
+#include "rendezvous/retarget.hpp"
 #include "rendezvous/split.hpp"
 
 namespace gnc::rendezvous {
@@ -30,6 +31,7 @@ struct CasePlanOptions {
   std::string kappa;                   // override: zero | j2 | fitted | a number; empty: the case's
   bool propagate = true;               // validation by propagation (if the case asks for it)
   bool finite_burns = true;            // the chosen strategy as finite burns of the case's vehicle
+  std::optional<RetargetPredictor> retarget;  // also fly the finite burns re-targeted before each (retarget.hpp)
 };
 
 struct CasePlanSearch {
@@ -74,6 +76,8 @@ struct CasePlanFinite {
   std::optional<FiniteFlightResult> flown_impulsive;
   std::optional<FiniteFlightResult> flown_corrected;
   std::string error;  // why there is no plan (burns that overlap, the mass spent), else empty
+  std::optional<RetargetedFlight> retargeted;  // with CasePlanOptions::retarget and propagation
+  std::string retarget_error;                  // why the re-targeted flight could not be flown, else empty
 };
 
 struct CasePlanResult {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "math/units.hpp"
@@ -120,6 +121,37 @@ double Flight::time_of(double psi) const {
   const std::size_t i = std::size_t(it - psi_table_.begin());
   const double w = (psi - psi_table_[i - 1]) / (psi_table_[i] - psi_table_[i - 1]);
   return t_table_[i - 1] + w * (t_table_[i] - t_table_[i - 1]);
+}
+
+double Flight::psi_of(double t) const {
+  // t_table_ falls from 0 as psi_table_ grows.
+  const auto it = std::lower_bound(t_table_.begin(), t_table_.end(), t, std::greater<double>());
+  if (it == t_table_.begin()) return 0.0;
+  if (it == t_table_.end()) return psi_table_.back();
+  const std::size_t i = std::size_t(it - t_table_.begin());
+  const double w = (t - t_table_[i - 1]) / (t_table_[i] - t_table_[i - 1]);
+  return psi_table_[i - 1] + w * (psi_table_[i] - psi_table_[i - 1]);
+}
+
+DeviationVector Flight::deviation(int rows) const {
+  const double n = orbit_.mean_motion_rad_per_s();
+  const LocalFrame fs = local_frame(station_);
+  const LocalFrame fc = local_frame(chaser_);
+  const Vec3 rc = chaser_.head<3>();
+  const Vec3 vc = chaser_.tail<3>();
+  const Vec3 vs = station_.tail<3>();
+  const double r_s = station_.head<3>().norm();
+  const double angle = std::atan2(rc.dot(fs.transversal), rc.dot(fs.radial));
+  DeviationVector d(rows);
+  d[0] = -n * (rc.norm() - r_s);
+  d[1] = -(vc.dot(fc.radial) - vs.dot(fs.radial));
+  d[2] = -(vc.dot(fc.transversal) - vs.dot(fs.transversal));
+  d[3] = -n * r_s * angle;
+  if (rows == kAllRows) {
+    d[4] = -n * rc.dot(fs.normal);
+    d[5] = -(vc - vs).dot(fs.normal);
+  }
+  return d;
 }
 
 void Flight::step_pair(double h) {

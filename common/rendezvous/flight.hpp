@@ -34,7 +34,15 @@ class Flight {
 
   // Time relative to rendezvous (≤ 0) of a time-to-go, from the station's unwrapped argument of latitude.
   double time_of(double psi_rad) const;
+  // Its inverse: the time-to-go of a time relative to rendezvous.
+  double psi_of(double t_s) const;
   double now_s() const { return t_s_; }
+  double min_radius_m() const { return min_radius_m_; }
+
+  // The station-minus-chaser deviation now, in B's units and rows (`rows` 4 or 6): the inverse of the placement at
+  // the start (radial offset from the radii, along-track from the angle between the radius vectors, velocities each
+  // in its own local frame).
+  DeviationVector deviation(int rows) const;
 
   void coast_to(double t_s);
   void impulse(const Eigen::Vector3d& dv_tnw_mps);

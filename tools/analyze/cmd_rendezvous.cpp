@@ -30,6 +30,7 @@ struct RendezvousArgs {
   std::string kappa;  // override: zero | j2 | fitted | number
   int alpha_sweep = 0;
   bool no_propagate = false;
+  std::string retarget;  // empty: open loop only; linear | flown
 };
 
 void print_strategy(const std::string& title, const rdv::Strategy& s, const std::optional<rdv::RendezvousPoint>& point) {
@@ -48,6 +49,32 @@ void print_strategy(const std::string& title, const rdv::Strategy& s, const std:
   }
   t.print(std::cout);
   std::cout << "  total dv F (seed eq. 3)   " << fixed(s.total_dv_mps(), 3) << " m/s\n";
+}
+
+void print_retargeted(const nlohmann::json& r) {
+  const bool flown = r["predictor"] == "flown";
+  std::cout << "\nRe-targeted flight (" << r["predictor"].get<std::string>() << " predictor: the remaining burns re-solved before each burn)\n";
+  Table t(flown ? std::vector<std::string>{"burn", "psi (rad)", "predicted miss before (km)", "max row before (m/s)",
+                                           "after (m/s)", "change (m/s)", "iterations", "flown dv (m/s)"}
+                : std::vector<std::string>{"burn", "psi (rad)", "max row before (m/s)", "after (m/s)", "change (m/s)",
+                                           "iterations", "flown dv (m/s)"});
+  for (std::size_t i = 0; i < r["steps"].size(); ++i) {
+    const auto& s = r["steps"][i];
+    std::vector<std::string> row{std::to_string(s["burn"].get<int>()), fixed(s["psi_rad"].get<double>(), 3)};
+    if (flown) row.push_back(fixed(s["predicted_miss_before_m"].get<double>() / 1e3, 3));
+    for (const char* k : {"predicted_before_mps", "predicted_after_mps", "change_mps"}) row.push_back(fixed(s[k].get<double>(), 4));
+    row.push_back(std::to_string(s["iterations"].get<int>()));
+    row.push_back(fixed(r["burns"][i]["dv_mps"].get<double>(), 3));
+    t.add_row(row);
+  }
+  t.print(std::cout);
+  std::cout << "  re-targeted miss           " << fixed(r["miss_distance_m"].get<double>(), 3) << " m, relative speed local "
+            << fixed(r["relative_speed_local_mps"].get<double>(), 4) << " m/s (inertial "
+            << fixed(r["relative_speed_mps"].get<double>(), 4) << " m/s), lowest altitude "
+            << fixed(r["min_chaser_altitude_m"].get<double>() / 1e3, 1) << " km\n"
+            << "  total dv, re-targeted      " << fixed(r["total_dv_mps"].get<double>(), 3) << " m/s against "
+            << fixed(r["planned_dv_mps"].get<double>(), 3) << " m/s planned (" << fixed(r["dv_increase_percent"].get<double>(), 2)
+            << " %)\n";
 }
 
 void print_finite_burns(const nlohmann::json& f) {
@@ -83,6 +110,8 @@ void print_finite_burns(const nlohmann::json& f) {
               << fixed(p["relative_speed_local_mps"].get<double>(), 3) << " m/s, lowest altitude "
               << fixed(p["min_chaser_altitude_m"].get<double>() / 1e3, 1) << " km\n";
   }
+  if (f.contains("retarget_error")) std::cout << "  re-targeted flight not flown: " << f["retarget_error"].get<std::string>() << '\n';
+  if (f.contains("retargeted")) print_retargeted(f["retargeted"]);
 }
 
 void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
@@ -99,10 +128,13 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
   o.kappa = a.kappa;
   o.propagate = !a.no_propagate;
   try {
+    if (!a.retarget.empty()) o.retarget = rdv::retarget_predictor_from(a.retarget);
     c = rdv::load_case_file(a.case_path);
     r = rdv::plan_case(c, o);
   } catch (const rdv::CaseFileError& e) {
     throw InputError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--retarget: ") + e.what());
   }
   nlohmann::json out = rdv::case_plan_json(r);
   out["file"] = a.case_path;
@@ -192,12 +224,19 @@ void add_rendezvous_command(CLI::App& app) {
   sub->add_option("--alpha-sweep", args->alpha_sweep, "Also sweep alpha over N+1 values in [0, 1] (seed Figs 1-3)")
       ->check(CLI::Range(1, 1000));
   sub->add_flag("--no-propagate", args->no_propagate, "Skip the validation by propagation");
+  sub->add_option("--retarget", args->retarget,
+                  "Also fly the finite burns re-targeted before each burn: flown (predictor-corrector through the "
+                  "nonlinear flight) or linear (the linear free drift only); docs/rendezvous.md, \"Re-targeting\"")
+      ->check(CLI::IsMember({"flown", "linear"}))
+      ->expected(0, 1)
+      ->default_str("flown");
   sub->callback([args, sub] {
     if ((sub->count("--cap-mps") > 0 || sub->count("--cap-rev-mps") > 0 || sub->count("--min-alt-km") > 0) &&
         !args->optimal) {
       throw InputError("--cap-mps, --cap-rev-mps and --min-alt-km need --optimal");
     }
     if (args->optimal && sub->count("--split") > 0) throw InputError("--split and --optimal are exclusive");
+    if (sub->count("--retarget") > 0 && args->no_propagate) throw InputError("--retarget needs the propagation");
     run(*args, json_requested(*sub), *sub);
   });
 }

@@ -84,6 +84,16 @@ void print_finite_burns(const gnc::RendezvousStrategy& s) {
     std::cout << "  open-loop miss, burns     " << fixed3(f["flown_corrected"]["miss_distance_m"].get<double>() / 1e3)
               << " km\n";
   }
+  if (f.contains("retarget_error")) {
+    std::cout << "  re-targeted flight        not flown: " << f["retarget_error"].get<std::string>() << '\n';
+  }
+  if (f.contains("retargeted")) {
+    const auto& r = f["retargeted"];
+    std::cout << "  re-targeted miss (" << r["predictor"].get<std::string>() << ")   "
+              << fixed3(r["miss_distance_m"].get<double>()) << " m, relative speed "
+              << fixed3(r["relative_speed_mps"].get<double>()) << " m/s, F " << fixed3(r["total_dv_mps"].get<double>())
+              << " m/s (" << fixed3(r["dv_increase_percent"].get<double>()) << " % over the burns' plan)\n";
+  }
 }
 
 void print_alpha_sweep(const gnc::RendezvousStrategy& s) {
@@ -152,6 +162,12 @@ CLI::App* add_rendezvous_subcommand(CLI::App& app, RendezvousOptions& o) {
   sub->add_option("--alpha-sweep", o.alpha_sweep, "Also sweep alpha over N+1 values in [0, 1] (seed Figs 1-3)")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--kappa", o.kappa, "J2 factor: zero, j2, fitted or a value (overrides the case)");
+  sub->add_option("--retarget", o.retarget,
+                  "Also fly the finite burns re-targeted before each burn: flown (predictor-corrector through the "
+                  "nonlinear flight) or linear; docs/rendezvous.md, \"Re-targeting\"")
+      ->check(CLI::IsMember({"flown", "linear"}))
+      ->expected(0, 1)
+      ->default_str("flown");
   sub->add_option("--id", o.id, "Request id (default: generated)");
   return sub;
 }
@@ -229,6 +245,7 @@ int run_rendezvous(const RendezvousOptions& o) {
   r.min_alt_km(o.min_alt_km);
   r.split_form(o.split_form);
   r.alpha_sweep(o.alpha_sweep);
+  r.retarget(o.retarget);
   if (!writer.write(r)) {
     std::cerr << "gnc-ground: error: cannot write rendezvous/request\n";
     return 3;

@@ -28,6 +28,7 @@ struct RendezvousOptions {
   bool floor_given = false;
   std::string split_form;     // 11 | 15 | 16; empty: the case's / mode's
   int alpha_sweep = 0;        // > 0: also sweep alpha over N + 1 values
+  std::string retarget;       // empty: open loop only; flown | linear
   std::string id;             // request id (default: generated)
 };
 

@@ -17,7 +17,8 @@ nlohmann::json request_json(const gnc::RendezvousRequest& r) {
           {"floor_given", r.floor_given()},
           {"min_alt_km", r.min_alt_km()},
           {"split_form", r.split_form().to_string()},
-          {"alpha_sweep", r.alpha_sweep()}};
+          {"alpha_sweep", r.alpha_sweep()},
+          {"retarget", r.retarget().to_string()}};
 }
 
 template <class T>
@@ -31,7 +32,7 @@ T field(const nlohmann::json& j, const char* name, const std::string& where) {
 }
 
 // The IDL bounds of the request's strings (idl/gnc_rendezvous.idl).
-constexpr std::size_t kIdBound = 48, kCaseBound = 16384, kKappaBound = 16, kFormBound = 4;
+constexpr std::size_t kIdBound = 48, kCaseBound = 16384, kKappaBound = 16, kFormBound = 4, kRetargetBound = 8;
 
 std::string text_field(const nlohmann::json& j, const char* name, std::size_t bound, const std::string& where) {
   std::string text = field<std::string>(j, name, where);
@@ -53,6 +54,7 @@ gnc::RendezvousRequest request_of(const nlohmann::json& j, const std::string& wh
   r.min_alt_km(field<double>(j, "min_alt_km", where));
   r.split_form(text_field(j, "split_form", kFormBound, where));
   r.alpha_sweep(field<std::int32_t>(j, "alpha_sweep", where));
+  r.retarget(text_field(j, "retarget", kRetargetBound, where));
   if (r.request_id().size() == 0) throw std::invalid_argument(where + ": request_id is empty");
   return r;
 }

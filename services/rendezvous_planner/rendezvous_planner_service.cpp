@@ -70,6 +70,10 @@ rdv::CasePlanOptions options_of(const gnc::RendezvousRequest& r) {
     throw Rejected("request: alpha_sweep must be within [0, 1000]");
   }
   o.alpha_sweep = r.alpha_sweep();
+  if (const std::string predictor = r.retarget().to_string(); !predictor.empty()) {
+    if (predictor != "flown" && predictor != "linear") throw Rejected("request: retarget must be flown or linear");
+    o.retarget = rdv::retarget_predictor_from(predictor);
+  }
   return o;
 }
 

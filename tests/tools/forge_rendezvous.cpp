@@ -73,9 +73,12 @@ std::vector<Forged> forged_requests(const std::string& case_text) {
   add("case_empty", [](auto& r) { r.case_json(""); });
   add("id_non_utf8", [](auto& r) { r.request_id("fz-rdv-\xff\xc0"); });
   add("id_empty", [](auto& r) { r.request_id(""); });
+  add("retarget_garbage", [](auto& r) { r.retarget("closed"); });
+  add("retarget_non_utf8", [](auto& r) { r.retarget("\xfe\xff"); });
   // Legal, at the bounds: answered OK.
   add("legal_alpha_sweep_1000", [](auto& r) { r.split_alpha(0.5), r.alpha_sweep(1000); });
   add("legal_floor_off", [](auto& r) { r.optimal(true), r.floor_given(true), r.min_alt_km(-1.0); });
+  add("legal_retarget_linear", [](auto& r) { r.retarget("linear"); });
   return out;
 }
 

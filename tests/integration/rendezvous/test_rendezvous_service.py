@@ -90,6 +90,7 @@ def main():
         case1 = os.path.join(a.data, "atv_case1_coplanar.json")
         for opts, blocks in ((["--split", "0.5", "--split-form", "11", "--alpha-sweep", "4"],
                               ("split", "alpha_sweep", "maneuvers", "finite_burns")),
+                             (["--retarget"], ("finite_burns", "maneuvers")),
                              (["--optimal", "--min-alt-km", "-1"], ("optimum", "maneuvers", "propagation"))):
             rc, out, err = run(ground + ["--case", case1, *opts, "--json"], 180)
             rc2, out2, err2 = run([a.analyze, "rendezvous", "--case", case1, *opts, "--json"], 180)
@@ -103,6 +104,13 @@ def main():
                   f"{'differ: ' + str(differ) if differ else 'equal to the CLI'}")
             if differ:
                 failures.append(f"case 1 {' '.join(opts)}: {differ} differ from the CLI")
+            if "--retarget" in opts:
+                rt = (svc.get("finite_burns") or {}).get("retargeted") or {}
+                print(f"case 1 re-targeted through the service: miss {rt.get('miss_distance_m')} m, relative speed "
+                      f"{rt.get('relative_speed_mps')} m/s (open loop: "
+                      f"{svc['finite_burns']['flown_corrected']['miss_distance_m'] / 1e3:.1f} km)")
+                if not rt or rt["miss_distance_m"] > 1000.0 or rt["relative_speed_mps"] > 1.0:
+                    failures.append(f"case 1 re-targeted through the service misses the goal: {rt}")
         if not (svc.get("optimum") or {}).get("min_altitude_km") is None:
             failures.append(f"--min-alt-km -1 through the service kept a floor: {svc.get('optimum')}")
         # A split form that does not fit the case: REJECTED with the reason.

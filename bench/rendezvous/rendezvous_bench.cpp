@@ -4,7 +4,9 @@
 #include <string>
 
 #include "rendezvous/case_file.hpp"
+#include "rendezvous/case_planner.hpp"
 #include "rendezvous/optimum.hpp"
+#include "rendezvous/retarget.hpp"
 #include "rendezvous/search.hpp"
 
 namespace {
@@ -54,6 +56,32 @@ void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double
   state.counters["grid_points"] = double(grid.size());
 }
 
+// The chosen strategy's finite burns flown to rendezvous: open loop (the baseline, one flight) and re-targeted
+// before each burn with the flown predictor (target ≤ 2 s). The plan is made once, outside the timing.
+void BM_FlySeedCase(benchmark::State& state, const std::string& file, bool retarget) {
+  const auto c = seed_case(file);
+  const CasePlanResult plan = plan_case(c, {});
+  const LinearModel model(plan.kappa);
+  const double u_rdv = c.rendezvous ? c.rendezvous->u_rad : 0.0;
+  const auto& burns = plan.finite->plan->burns;
+  double miss_m = 0.0, dv = 0.0;
+  for (auto _ : state) {
+    if (retarget) {
+      const RetargetedFlight f = fly_retargeted(c.orbit, u_rdv, c.b, burns, c.vehicle, model, c.propagation);
+      miss_m = f.arrival.miss_distance_m;
+      dv = f.total_dv_mps;
+    } else {
+      const FiniteFlightResult f = propagate_finite_burns(c.orbit, u_rdv, c.b, burns, c.vehicle, model, c.propagation);
+      miss_m = f.propagation.miss_distance_m;
+      dv = 0.0;
+      for (double d : f.spent_dv_mps) dv += d;
+    }
+    benchmark::DoNotOptimize(miss_m);
+  }
+  state.counters["miss_m"] = miss_m;
+  state.counters["dv_mps"] = dv;
+}
+
 BENCHMARK_CAPTURE(BM_SearchSeedCase, case1, std::string("atv_case1_coplanar.json"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SearchSeedCase, case2, std::string("atv_case2_coplanar.json"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SearchSeedCase, case3, std::string("atv_case3_noncoplanar.json"))
@@ -72,6 +100,19 @@ BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75_floor_200km, std::string("atv
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_floor_200km, std::string("atv_case3_noncoplanar.json"), 0.0,
                   200.0)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(BM_FlySeedCase, case1_open_loop, std::string("atv_case1_coplanar.json"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlySeedCase, case1_retargeted, std::string("atv_case1_coplanar.json"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlySeedCase, case2_open_loop, std::string("atv_case2_coplanar.json"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlySeedCase, case2_retargeted, std::string("atv_case2_coplanar.json"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlySeedCase, case3_open_loop, std::string("atv_case3_noncoplanar.json"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlySeedCase, case3_retargeted, std::string("atv_case3_noncoplanar.json"), true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

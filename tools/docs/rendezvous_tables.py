@@ -127,6 +127,20 @@ def finite_burn_section(fit, splits, opt, floor_txt, motive):
                    "loss (m/s)", "solved", "open-loop miss, stretched (km)", "open-loop miss, corrected (km)"], rows), ""]
 
 
+def retarget_row(title, label, predictor, r):
+    """One re-targeted flight (the finite_burns block's `retargeted`) against its open-loop flight."""
+    f = r["finite_burns"]
+    if "retargeted" not in f:
+        return [title, label, predictor, f"{f['flown_corrected']['miss_distance_m'] / 1e3:.1f}",
+                f"not flown: {f.get('retarget_error', f.get('error', ''))}", "", "", "", "", ""]
+    q = f["retargeted"]
+    miss = q["miss_distance_m"]
+    return [title, label, predictor, f"{f['flown_corrected']['miss_distance_m'] / 1e3:.1f}",
+            f"{miss:.3f}" if miss < 1e3 else f"{miss / 1e3:.1f} km", f"{q['relative_speed_mps']:.4f}",
+            f3(q["planned_dv_mps"]), f3(q["total_dv_mps"]), f"{q['dv_increase_percent']:+.2f}",
+            f"{r['_wall_s']:.2f}"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--analyze", default=os.path.join(ROOT, "build", "bin", "gnc-analyze"))
@@ -147,6 +161,7 @@ def main():
           "  is from satisfying the equations with that κ.", ""]
     summary = []
     motive = []
+    retarget_rows = []
     for stem, title, ref_key, split_keys in CASES:
         src = os.path.join(ROOT, "tests", "data", "rendezvous", stem + ".json")
         with open(src) as f:
@@ -166,6 +181,13 @@ def main():
                 splits.append((key, form, analyze(a.analyze, t.name, "--kappa", "zero", "--split", "0.5", *extra),
                                analyze(a.analyze, t.name, "--split", "0.5", *extra)))
             sweep = analyze(a.analyze, t.name, "--split", "0.5", "--alpha-sweep", "10")["alpha_sweep"]
+            split_extra = ["--split-form", split_keys[0][1]] if split_keys and split_keys[0][1] else []
+            for label, extra in (("4 impulses at the seed's points", []),
+                                 (f"split α = 0.5{', form ' + split_keys[0][1] if split_extra else ''}",
+                                  ["--split", "0.5", *split_extra])):
+                for predictor in ("flown", "linear"):
+                    rt = analyze(a.analyze, t.name, *extra, "--retarget", predictor)
+                    retarget_rows.append(retarget_row(title, label, predictor, rt))
         finally:
             os.unlink(t.name)
         search = analyze(a.analyze, src)
@@ -288,7 +310,28 @@ def main():
            "(τ ≈ m Δv / F), so on two of the four engines the first burns below last twice as long, 0.3–0.55 of a "
            "period.", "",
            table(["case", "orbital period (min)", "4-impulse first burn (s)", "fraction of a period",
-                  "split: longest burn (s)", "4-impulse loss (m/s)", "split loss (m/s)"], motive), ""]
+                  "split: longest burn (s)", "4-impulse loss (m/s)", "split loss (m/s)"], motive), "",
+           "## Re-targeting: the burns re-solved before each burn", "",
+           "`gnc-analyze rendezvous --retarget [flown|linear]` flies the finite burns through the same two-body + J2 "
+           "flight and, before each burn, re-solves the remaining burns from the state reached (T, N and W of each "
+           "may change; the change is the least in a metric where turning a large burn is cheaper than growing it). "
+           "The *linear* predictor maps the measured deviation to rendezvous with the linear free drift, as the "
+           "plan did; the *flown* predictor flies the remaining burns to rendezvous and corrects what they leave "
+           "through the linear columns (Newton with Broyden updates). Goal (issue): miss ≤ 1 km, relative speed ≤ "
+           "1 m/s, Δv within 3 % of the plan. Wall times are whole CLI runs (the plan, its validations and the "
+           "re-targeted flight).", "",
+           "- The linear predictor cannot get there: before the second burn it predicts a deviation at rendezvous "
+           "that differs from the flown one by the linear theory's own error over the ~46-revolution coast (the "
+           "open-loop miss here, 480–2 000 km), so it corrects towards the wrong target and the terminal burns, a "
+           "revolution from the station, are left hundreds of m/s to fix.",
+           "- The smallest improvement that does is the predictor, not the model: the same linear columns, used as "
+           "the Jacobian of the flown arrival. The first re-solve removes the open-loop miss; the later ones find "
+           "nothing left to correct, because this flight has no navigation or execution errors.",
+           "- A coplanar case is re-targeted on all six rows: J2 turns the chaser's plane away from the station's at "
+           "a rate that depends on its orbit (on four rows the arrival misses by 0.3–5.6 km out of plane).", "",
+           table(["case", "strategy", "predictor", "open-loop miss (km)", "re-targeted miss (m)",
+                  "relative speed (m/s)", "planned Δv (m/s)", "flown Δv (m/s)", "Δv change (%)", "wall (s)"],
+                 retarget_rows), ""]
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     with open(a.out, "w") as f:
         f.write("\n".join(md))

@@ -45,7 +45,7 @@ void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double
   double f = 0.0;
   for (auto _ : state) {
     const auto r = constrained_optimum(model, grid, c.b, o);
-    if (!r.solved) state.SkipWithError(r.solver_status.c_str());
+    if (!r.solved) state.SkipWithError(to_string(r.status));
     f = r.strategy.total_dv_mps();
     state.counters["rounds"] = r.rounds;
     state.counters["ipopt_iterations"] = r.iterations;

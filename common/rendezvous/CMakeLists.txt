@@ -10,6 +10,10 @@ add_library(gnc_rendezvous STATIC
   split.cpp
   bounds.cpp
   optimum.cpp
+  optimum_problem.cpp
+  optimum_solvers.cpp
+  optimum_purify.cpp
+  optimum_altitude.cpp
   vehicle.cpp
   finite_burn.cpp
   flight.cpp

@@ -155,7 +155,8 @@ void plan_into(CasePlanResult& out, const RendezvousCase& c, const CasePlanOptio
       input_error(file, std::string("optimum: ") + e.what());
     }
     if (!r.solved) {
-      input_error(file, "optimum: no solution on this grid (" + r.solver_status + "): the caps" +
+      input_error(file, "optimum: no solution on this grid (" + std::string(to_string(r.status)) +
+                            (r.solver_return.empty() ? "" : ", " + r.solver_return) + "): the caps" +
                             (o.altitude_floor ? " or the minimum altitude" : "") + " may be infeasible for this case");
     }
     out.chosen = r.strategy;
@@ -367,7 +368,9 @@ json case_plan_json(const CasePlanResult& r) {
     const OptimumResult& o = r.optimum->result;
     out["optimum"] = {{"components", r.optimum->components},
                       {"grid_points", o.grid_points},
-                      {"solver_status", o.solver_status},
+                      {"solver_status", to_string(o.status)},
+                      {"solver_return", o.solver_return},
+                      {"lp_directions_only", o.lp_directions_only},
                       {"iterations", o.iterations},
                       {"rounds", o.rounds},
                       {"caps_respected", o.caps_respected},

@@ -31,6 +31,11 @@
 // is −3π times its mean radial offset), so that an infeasible floor shows in a few rounds as non-zero
 // artificial variables; at most 8 rounds ("Altitude_Round_Limit"). At the grid's first point the position
 // does not depend on the impulses: a floor above it is reported at once, without an LP.
+//
+// Built in parts: optimum_problem (validation, the row-scaled grid columns, the altitude rows), optimum_solvers
+// (the restricted LP and the Euclidean phase behind one interface, on Ipopt), optimum_purify (the vertex with the
+// directions fixed), optimum_altitude (samples, the check of a strategy, its cutting planes) and optimum.cpp (the
+// driver: column generation, the Euclidean phase, the altitude rounds).
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,18 +82,30 @@ struct OptimumOptions {
   int initial_points = 150;  // points of the first restricted LP, evenly spread (≥ grid size: every point)
 };
 
+// How the constrained optimum ended.
+enum class OptimumStatus {
+  solved,                         // a strategy satisfying the equations within the caps (and the floor)
+  infeasible_caps,                // the LP's artificial variables stayed non-zero: the caps cannot be met on this grid
+  infeasible_altitude,            // no strategy on this grid keeps the floor (above the chaser at the grid's first
+                                  // point, or the equations / floor rows cannot be met once the rows are in; detail)
+  column_generation_round_limit,  // pricing still found columns after the round limit
+  altitude_round_limit,           // the altitude rows did not converge in 8 rounds
+  solver_failed,                  // the restricted LP's solver failed (solver_return says how)
+  caps_violated,                  // the final check found a cap exceeded (strategy emptied)
+  equations_not_met,              // the final check found the equations missed by > 1e-6 relative (strategy emptied)
+};
+// "Solved", "Infeasible_Caps", "Infeasible_Altitude", "Column_Generation_Round_Limit", "Altitude_Round_Limit",
+// "Solver_Failed", "Caps_Violated", "Equations_Not_Met".
+const char* to_string(OptimumStatus status);
+
 struct OptimumResult {
   Strategy strategy;
   EquationResidual residual;
-  // Ipopt's return status of the last problem ("Solve_Succeeded"), "Infeasible_Caps" (the artificial variables
-  // stayed non-zero: the caps cannot be met on this grid), "Column_Generation_Round_Limit", or
-  // "Infeasible_Altitude" (no strategy on this grid keeps the floor: above the chaser at the grid's first point,
-  // or the equations/floor rows cannot be met once the altitude rows are in; see detail), "Altitude_Round_Limit",
-  // "LP_Directions_Only(<status>)" when the Euclidean phase did not finish and the LP phase's strategy is kept,
-  // "Caps_Violated(<status>)" / "Equations_Not_Met(<status>)" when the final check fails (strategy emptied).
-  std::string solver_status;
+  OptimumStatus status = OptimumStatus::solver_failed;
+  std::string solver_return;  // the last solver's own word for how it ended (Ipopt: "Solve_Succeeded", ...)
+  bool lp_directions_only = false;  // the Euclidean phase did not finish: the LP phase's strategy is kept
   std::string detail;   // when not solved for the altitude floor: why, in words (where, by how much)
-  bool solved = false;  // a strategy satisfying the equations within the caps was found; else it is empty
+  bool solved = false;  // status == solved: a strategy satisfying the equations within the caps; else it is empty
   int iterations = 0;                  // Ipopt iterations, all rounds
   int rounds = 0;                      // column-generation rounds (restricted LPs solved)
   double interior_total_dv_mps = 0.0;  // F of Ipopt's last restricted LP, before purification

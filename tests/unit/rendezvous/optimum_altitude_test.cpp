@@ -51,7 +51,7 @@ TEST_P(SeedAltitude, FloorKeepsTheOptimumFlyable) {
     o.altitude_floor = fl;
     if (capped) o.cap_per_burn_mps = s.split.strategy.max_burn_mps();
     const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
-    ASSERT_TRUE(r.solved) << r.solver_status;
+    ASSERT_TRUE(r.solved) << to_string(r.status);
     EXPECT_TRUE(r.caps_respected);
     EXPECT_LE(r.residual.relative, 1e-9);
     const auto lin = linear_lowest_altitude(s.model, s.c.b, r.strategy, fl, grid_start - kAltitudeSampleStepRad);
@@ -87,7 +87,7 @@ TEST(rendezvous_OptimumAltitude, Case2WithTheFloorStillBeatsTheSeed) {
   OptimumOptions o = s.options;
   o.altitude_floor = altitude_floor_over(s.c.orbit, kFloorM);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   EXPECT_LE(r.strategy.total_dv_mps(), 197.5);
   EXPECT_GE(r.strategy.total_dv_mps(), free.strategy.total_dv_mps() - kSlackMps);
 }
@@ -107,11 +107,11 @@ TEST(rendezvous_OptimumAltitude, UnreachableFloorIsReportedPromptly) {
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   EXPECT_FALSE(r.solved);
   EXPECT_TRUE(r.strategy.maneuvers.empty());
-  EXPECT_EQ(r.solver_status, "Infeasible_Altitude");
+  EXPECT_EQ(r.status, OptimumStatus::infeasible_altitude);
   EXPECT_FALSE(r.detail.empty());
   // Prompt: the revolution-averaged rows carry the secular constraint, a few rounds, not the round limit.
   EXPECT_LE(r.altitude_rounds, 4);
-  std::cout << "  floor 455 km: " << r.solver_status << " after " << r.altitude_rounds << " altitude rounds, "
+  std::cout << "  floor 455 km: " << to_string(r.status) << " after " << r.altitude_rounds << " altitude rounds, "
             << r.altitude_rows << " rows: " << r.detail << "\n";
 }
 
@@ -126,7 +126,7 @@ TEST(rendezvous_OptimumAltitude, FloorAboveTheStartIsReportedWithoutSolving) {
   o.altitude_floor = altitude_floor_over(s.c.orbit, h0 + 1e3);
   const auto r = constrained_optimum(s.model, s.grid, s.c.b, o);
   EXPECT_FALSE(r.solved);
-  EXPECT_EQ(r.solver_status, "Infeasible_Altitude");
+  EXPECT_EQ(r.status, OptimumStatus::infeasible_altitude);
   EXPECT_EQ(r.rounds, 0);
   ASSERT_TRUE(r.min_linear_altitude_m.has_value());
   EXPECT_NEAR(*r.min_linear_altitude_m, h0, 1.0);

@@ -48,7 +48,7 @@ Capped capped(const std::string& file) {
 }
 
 void expect_within_caps(const RendezvousCase& c, const OptimumResult& r, const OptimumOptions& o) {
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   EXPECT_TRUE(r.caps_respected);
   EXPECT_LE(r.residual.relative, 1e-9);
   for (const auto& m : r.strategy.maneuvers) {
@@ -120,7 +120,7 @@ TEST(rendezvous_OptimumCaps, ColumnGenerationEqualsTheFullGrid) {
       const auto cg = constrained_optimum(model, grid, k.c.b, o);
       o.initial_points = int(grid.size());
       const auto full = constrained_optimum(model, grid, k.c.b, o);
-      ASSERT_TRUE(cg.solved && full.solved) << file << ' ' << cg.solver_status << ' ' << full.solver_status;
+      ASSERT_TRUE(cg.solved && full.solved) << file << ' ' << to_string(cg.status) << ' ' << to_string(full.status);
       EXPECT_EQ(full.rounds, 1) << file;
       EXPECT_NEAR(cg.strategy.total_dv_mps(), full.strategy.total_dv_mps(), 1e-4) << file << " cap " << with_cap;
     }

@@ -49,7 +49,7 @@ TEST_P(SeedOptimum, UncappedNeverAboveTheReference) {
             << r.strategy.maneuvers.size() << " impulses, " << r.iterations << " Ipopt iterations, interior F = "
             << r.interior_total_dv_mps << "), reference F = " << p.reference.strategy.total_dv_mps()
             << ", lower bound " << lower_bound(p.c.b).total_mps << "\n";
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   EXPECT_LE(r.strategy.total_dv_mps(), p.reference.strategy.total_dv_mps() + kSlackMps);
   EXPECT_GE(r.strategy.total_dv_mps(), lower_bound(p.c.b).total_mps - kSlackMps);
   EXPECT_LE(r.residual.relative, 1e-9);
@@ -63,7 +63,7 @@ TEST_P(SeedOptimum, CappedAtTheSplitsLargestBurnNeverAboveTheSplit) {
   std::cout << "  " << GetParam() << ": capped at " << *p.options.cap_per_burn_mps << " m/s: F = "
             << r.strategy.total_dv_mps() << " m/s (largest burn " << r.max_burn_mps << "), split F = "
             << p.split.strategy.total_dv_mps() << "\n";
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   EXPECT_LE(r.strategy.total_dv_mps(), p.split.strategy.total_dv_mps() + kSlackMps);
   EXPECT_LE(r.residual.relative, 1e-9);
   check_caps(r, p.options, p.grid);
@@ -92,7 +92,7 @@ TEST(rendezvous_Optimum, RevolutionCapIsRespected) {
   const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
   std::cout << "  case 2 with 60 m/s per burn and 90 m/s per revolution: F = " << r.strategy.total_dv_mps()
             << " m/s in " << r.strategy.maneuvers.size() << " impulses\n";
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   check_caps(r, p.options, p.grid);
   EXPECT_LE(r.residual.relative, 1e-9);
   EXPECT_GE(r.strategy.total_dv_mps(), lower_bound(p.c.b).total_mps - kSlackMps);
@@ -105,7 +105,7 @@ TEST(rendezvous_Optimum, TightCapsAreRespectedAndNeverBeatTheUncappedOptimum) {
   p.options.cap_per_burn_mps = 10.0;
   p.options.cap_per_revolution_mps = 25.0;
   const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
-  ASSERT_TRUE(r.solved) << r.solver_status;
+  ASSERT_TRUE(r.solved) << to_string(r.status);
   check_caps(r, p.options, p.grid);
   EXPECT_GE(r.strategy.total_dv_mps(), free.strategy.total_dv_mps() - kSlackMps);
   // F ≥ the lower bound (197.3 m/s) in burns of ≤ 10 m/s: at least ⌈197.3 / 10⌉ = 20 of them.
@@ -120,7 +120,7 @@ TEST(rendezvous_Optimum, InfeasibleCapsAreReported) {
   p.options.cap_per_revolution_mps = 5.0;
   const auto r = constrained_optimum(p.model, p.grid, p.c.b, p.options);
   EXPECT_FALSE(r.solved);
-  EXPECT_EQ(r.solver_status, "Infeasible_Caps");
+  EXPECT_EQ(r.status, OptimumStatus::infeasible_caps);
   EXPECT_TRUE(r.strategy.maneuvers.empty());
 }
 

@@ -11,7 +11,7 @@ packages=(
   # network namespaces, links and link loss of the multi-host tests (ip, tc, nft)
   iproute2 nftables
   # math, optimal control, CLI, JSON
-  libeigen3-dev coinor-libipopt-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev coinor-libipopt-dev coinor-libclp-dev libcli11-dev nlohmann-json3-dev
   # Ipopt's pkg-config links -llapack -lblas: their .so links live in the -dev packages
   liblapack-dev libblas-dev
   # CRC-32 of checkpoint slots (zlib's table-sliced implementation)

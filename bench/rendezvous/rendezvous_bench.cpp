@@ -33,8 +33,10 @@ void BM_SearchSeedCase(benchmark::State& state, const std::string& file) {
 }
 
 // Constrained optimum over the 72 h before rendezvous at a 1° grid (≈ 16 600 points), optionally capped and with
-// an altitude floor (km above the equatorial radius; 0: none).
-void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double cap_mps, double floor_km = 0.0) {
+// an altitude floor (km above the equatorial radius; 0: none); the restricted LP on Clp, and on Ipopt (the first
+// implementation: the baseline, `_ipopt_lp`).
+void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double cap_mps, double floor_km = 0.0,
+                        LpSolver lp_solver = LpSolver::clp) {
   const auto c = seed_case(file);
   const LinearModel model(case_kappa(c));
   const auto grid = optimum_grid(c);
@@ -42,10 +44,13 @@ void BM_OptimumSeedCase(benchmark::State& state, const std::string& file, double
   o.components = c.optimum->components.value_or(default_optimum_components(c.mode));
   if (cap_mps > 0.0) o.cap_per_burn_mps = cap_mps;
   if (floor_km > 0.0) o.altitude_floor = altitude_floor_over(c.orbit, floor_km * 1e3);
+  o.lp_solver = lp_solver;
   double f = 0.0;
   for (auto _ : state) {
     const auto r = constrained_optimum(model, grid, c.b, o);
-    if (!r.solved) state.SkipWithError(to_string(r.status));
+    // A floor that cannot be held (455 km for case 2) must be reported as such; anything else must solve.
+    const bool expected = floor_km >= 450.0 ? r.status == OptimumStatus::infeasible_altitude : r.solved;
+    if (!expected) state.SkipWithError(to_string(r.status));
     f = r.strategy.total_dv_mps();
     state.counters["rounds"] = r.rounds;
     state.counters["ipopt_iterations"] = r.iterations;
@@ -88,20 +93,39 @@ BENCHMARK_CAPTURE(BM_SearchSeedCase, case3, std::string("atv_case3_noncoplanar.j
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_uncapped, std::string("atv_case2_coplanar.json"), 0.0)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_uncapped_ipopt_lp, std::string("atv_case2_coplanar.json"), 0.0, 0.0, LpSolver::ipopt)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75, std::string("atv_case2_coplanar.json"), 75.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75_ipopt_lp, std::string("atv_case2_coplanar.json"), 75.0, 0.0, LpSolver::ipopt)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case1_cap_40, std::string("atv_case1_coplanar.json"), 40.0)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case1_cap_40_ipopt_lp, std::string("atv_case1_coplanar.json"), 40.0, 0.0, LpSolver::ipopt)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_uncapped, std::string("atv_case3_noncoplanar.json"), 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_uncapped_ipopt_lp, std::string("atv_case3_noncoplanar.json"), 0.0, 0.0, LpSolver::ipopt)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_floor_200km, std::string("atv_case2_coplanar.json"), 0.0, 200.0)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_floor_200km_ipopt_lp, std::string("atv_case2_coplanar.json"), 0.0, 200.0, LpSolver::ipopt)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75_floor_200km, std::string("atv_case2_coplanar.json"), 75.0, 200.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_cap_75_floor_200km_ipopt_lp, std::string("atv_case2_coplanar.json"), 75.0, 200.0, LpSolver::ipopt)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_floor_200km, std::string("atv_case3_noncoplanar.json"), 0.0,
                   200.0)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case3_noncoplanar_floor_200km_ipopt_lp, std::string("atv_case3_noncoplanar.json"), 0.0, 200.0, LpSolver::ipopt)
+    ->Unit(benchmark::kMillisecond);
 
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_unreachable_floor_455km, std::string("atv_case2_coplanar.json"), 0.0, 455.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimumSeedCase, case2_unreachable_floor_455km_ipopt_lp, std::string("atv_case2_coplanar.json"), 0.0,
+                  455.0, LpSolver::ipopt)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlySeedCase, case1_open_loop, std::string("atv_case1_coplanar.json"), false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlySeedCase, case1_retargeted, std::string("atv_case1_coplanar.json"), true)

@@ -14,13 +14,14 @@ add_library(gnc_rendezvous STATIC
   optimum_solvers.cpp
   optimum_purify.cpp
   optimum_altitude.cpp
+  optimum_clp.cpp
   vehicle.cpp
   finite_burn.cpp
   flight.cpp
   propagate.cpp
   retarget.cpp)
 target_include_directories(gnc_rendezvous PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common> $<INSTALL_INTERFACE:include/iss-gnc>)
-target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+target_link_libraries(gnc_rendezvous PUBLIC gnc_math Eigen3::Eigen PRIVATE PkgConfig::IPOPT PkgConfig::CLP)
 gnc_warnings(gnc_rendezvous)
 
 # Case files (JSON): the only part that reads files, used by the CLI and the tests.

@@ -6,11 +6,11 @@
 // component space, so that Σ m_c is an epigraph variable of ‖Δv_j‖ (exact at the optimum, where the
 // directions at a point coincide). Tangential-only impulses need just u = ±T: a linear programme. With N
 // and/or W components the directions are generated: column generation over (point, direction) pairs, each
-// restricted problem an LP solved with Ipopt, and the pricing of every grid point with the LP duals y —
+// restricted problem an LP (COIN-OR Clp's simplex, warm-started from the last basis), and the pricing of every grid point with the LP duals y —
 // best direction A_jᵀ y / ‖A_jᵀ y‖, reduced cost 1 + μ_rev + π_j − ‖A_jᵀ y‖ (primer-vector condition) —
 // until no reduced cost is negative: then the restricted optimum is the optimum of the full grid problem,
-// Euclidean norm included. The LP solution is finally purified to a vertex with the burn directions fixed
-// (never increasing F) and its free magnitudes re-solved from the equations, so that the strategy has few
+// Euclidean norm included. The strategy is finally purified to a vertex with the burn directions fixed (Clp's LP
+// solution already is one; the Euclidean phase's interior point is not; never increasing F) and its free magnitudes re-solved from the equations, so that the strategy has few
 // impulses and satisfies the equations to round-off. Pricing tolerances: 1e-7 of the unit price for the LP,
 // 1e-5 in the Euclidean phase (its smoothed cone makes the duals that much less sharp), i.e. F within about
 // 1e-5 · F of the grid optimum.
@@ -33,7 +33,7 @@
 // does not depend on the impulses: a floor above it is reported at once, without an LP.
 //
 // Built in parts: optimum_problem (validation, the row-scaled grid columns, the altitude rows), optimum_solvers
-// (the restricted LP and the Euclidean phase behind one interface, on Ipopt), optimum_purify (the vertex with the
+// (the restricted LP on Clp, optimum_clp, or Ipopt; the Euclidean phase on Ipopt), optimum_purify (the vertex with the
 // directions fixed), optimum_altitude (samples, the check of a strategy, its cutting planes) and optimum.cpp (the
 // driver: column generation, the Euclidean phase, the altitude rounds).
 #include <optional>
@@ -71,11 +71,16 @@ LinearAltitude linear_lowest_altitude(const LinearModel& model, const DeviationV
                                       const AltitudeFloor& floor, double psi_from_rad,
                                       double step_rad = kAltitudeSampleStepRad);
 
+// The restricted LP's solver: COIN-OR Clp's simplex (vertices, warm starts), or Ipopt's interior point (the first
+// implementation, kept to compare against).
+enum class LpSolver { clp, ipopt };
+
 struct OptimumOptions {
   Components components{};                      // T only → LP
+  LpSolver lp_solver = LpSolver::clp;
   std::optional<double> cap_per_burn_mps;       // c
   std::optional<double> cap_per_revolution_mps; // C
-  double tolerance = 1e-9;                      // Ipopt tol
+  double tolerance = 1e-9;                      // Ipopt tol (the Euclidean phase, and the LP with LpSolver::ipopt)
   int max_iterations = 1000;
   int print_level = 0;                          // Ipopt print_level (0: silent)
   std::optional<AltitudeFloor> altitude_floor;  // lowest chaser altitude from the grid's first point on
@@ -106,9 +111,9 @@ struct OptimumResult {
   bool lp_directions_only = false;  // the Euclidean phase did not finish: the LP phase's strategy is kept
   std::string detail;   // when not solved for the altitude floor: why, in words (where, by how much)
   bool solved = false;  // status == solved: a strategy satisfying the equations within the caps; else it is empty
-  int iterations = 0;                  // Ipopt iterations, all rounds
+  int iterations = 0;                  // solver iterations (simplex pivots and Ipopt iterations), all rounds
   int rounds = 0;                      // column-generation rounds (restricted LPs solved)
-  double interior_total_dv_mps = 0.0;  // F of Ipopt's last restricted LP, before purification
+  double interior_total_dv_mps = 0.0;  // F of the last restricted problem, before purification
   std::size_t grid_points = 0;  // distinct application times (grid entries within 1e-9 rad are one point)
   double max_burn_mps = 0.0;
   double max_revolution_total_mps = 0.0;
@@ -120,7 +125,7 @@ struct OptimumResult {
 
 // Throws std::invalid_argument for invalid inputs (empty grid, ψ < 0, non-positive caps, lateral components
 // with a 4-row B, T-only impulses with out-of-plane rows of B that are not zero) and for caps that cannot
-// reach the lower bound of bounds.hpp (too few points or revolutions for the needed Δv). An Ipopt failure
+// reach the lower bound of bounds.hpp (too few points or revolutions for the needed Δv). A solver failure
 // (e.g. infeasible caps) is reported in the result with solved = false. Grid entries at one time are one
 // application point (one burn under the burn cap); at one time in two revolutions they throw.
 OptimumResult constrained_optimum(const LinearModel& model, const std::vector<GridPoint>& grid,

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rendezvous/optimum_clp.hpp"
+
 namespace gnc::rendezvous::detail {
 namespace {
 
@@ -379,6 +381,8 @@ struct OptimumSolvers::Impl {
   enum class Mode { lp, conic };
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Mode mode = Mode::lp;
+  LpSolver lp_solver = LpSolver::clp;
+  ClpRestrictedLp clp;
 
   // LP phase: constant Jacobian and Hessian, Mehrotra's predictor-corrector (fewer iterations); conic: neither.
   void use(Mode m) {
@@ -408,12 +412,14 @@ OptimumSolvers::OptimumSolvers(const OptimumOptions& options) : impl_(std::make_
   // libscotch 7.0 (full 1° grid LP); the KKT matrices here are a few dense rows over many columns.
   opts->SetIntegerValue("mumps_pivot_order", 0);
   opts->SetStringValue("jac_c_constant", "yes");
+  impl_->lp_solver = options.lp_solver;
   impl_->use(Impl::Mode::lp);
 }
 
 OptimumSolvers::~OptimumSolvers() = default;
 
 LpSolution OptimumSolvers::restricted_lp(const Problem& p, const std::vector<Column>& cols) {
+  if (impl_->lp_solver == LpSolver::clp) return impl_->clp.solve(p, cols);
   if (impl_->mode != Impl::Mode::lp) impl_->use(Impl::Mode::lp);
   Ipopt::SmartPtr<RestrictedLp> nlp = new RestrictedLp(p, cols);
   const Ipopt::ApplicationReturnStatus st = impl_->app->OptimizeTNLP(nlp);

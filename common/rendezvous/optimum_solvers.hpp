@@ -1,6 +1,6 @@
 #pragma once
 // The constrained optimum's solvers behind one small interface (optimum.hpp): the restricted LP of the column
-// generation and the Euclidean (conic) phase, both on Ipopt. Internal to gnc_rendezvous.
+// generation (Clp, optimum_clp.hpp, or Ipopt) and the Euclidean (conic) phase (Ipopt). Internal to gnc_rendezvous.
 #include <Eigen/Dense>
 
 #include <map>

@@ -163,7 +163,7 @@ void run(const RendezvousArgs& a, bool json, const CLI::App& sub) {
   if (out.contains("optimum")) {
     std::cout << "  optimum                   " << out["optimum"]["grid_points"].get<std::size_t>() << " grid points, "
               << out["optimum"]["rounds"].get<int>() << " LP rounds, " << out["optimum"]["iterations"].get<int>()
-              << " Ipopt iterations, caps respected: " << yes_no(out["optimum"]["caps_respected"].get<bool>()) << '\n';
+              << " solver iterations, caps respected: " << yes_no(out["optimum"]["caps_respected"].get<bool>()) << '\n';
   }
   std::cout << '\n';
   print_strategy("Maneuvers", chosen, c.rendezvous);
@@ -215,7 +215,7 @@ void add_rendezvous_command(CLI::App& app) {
   add_number(sub, "--split", args->split_alpha, 0.0, 1.0, "Split the first maneuver with weight alpha");
   sub->add_option("--split-form", args->split_form, "Weight-matrix form: 11 (coplanar), 15 or 16 (non-coplanar)")
       ->check(CLI::IsMember({"11", "15", "16"}));
-  sub->add_flag("--optimal", args->optimal, "Constrained optimum over the case's dense grid (Ipopt)");
+  sub->add_flag("--optimal", args->optimal, "Constrained optimum over the case's dense grid (Clp LP, Ipopt for N/W)");
   add_number(sub, "--cap-mps", args->cap_mps, 1e-6, 1e5, "Cap on each burn for --optimal (m/s)");
   add_number(sub, "--cap-rev-mps", args->cap_rev_mps, 1e-6, 1e5, "Cap on each revolution's total for --optimal (m/s)");
   add_number(sub, "--min-alt-km", args->min_alt_km, -1.0, 1e5,

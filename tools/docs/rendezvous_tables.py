@@ -252,7 +252,7 @@ def main():
                             f3(capped["total_dv_mps"] - seed_split["total_dv_mps"])])
         md += ["### Constrained optimum against the seed's strategies", "",
                f"Optimum over the case's grid ({opt['optimum']['grid_points']} points, components "
-               f"{opt['optimum']['components']}), Ipopt; wall times of the whole CLI run. The altitude floor "
+               f"{opt['optimum']['components']}): the restricted LPs on Clp, the Euclidean phase (N, W) on Ipopt; wall times of the whole CLI run. The altitude floor "
                f"(case option optimum.min_altitude_km, default 200 km) bounds the chaser's lowest altitude of the "
                f"linear theory from the grid's first point on; the propagated lowest altitude is in the next table.",
                "",

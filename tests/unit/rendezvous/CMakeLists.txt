@@ -11,6 +11,7 @@ gnc_unit_test(rendezvous_test
   optimum_altitude_test.cpp
   propagate_test.cpp
   finite_burn_test.cpp
+  optimum_solvers_test.cpp
   retarget_test.cpp
   case_file_test.cpp)
 target_link_libraries(rendezvous_test PRIVATE gnc_rendezvous gnc_rendezvous_case nlohmann_json::nlohmann_json)

@@ -15,12 +15,43 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// An Ipopt problem that keeps its final primal point and constraint multipliers.
+class SolvedTnlp : public Ipopt::TNLP {
+ public:
+  Eigen::VectorXd x_final;
+  Eigen::VectorXd lambda_final;
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_final = Eigen::Map<const Eigen::VectorXd>(x, n);
+    lambda_final = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
+};
+
+// Fills Ipopt's sparse Jacobian in one order: its structure on the first call (values null), its values after.
+struct SparseFill {
+  Index* i_row;
+  Index* j_col;
+  Number* values;
+  Index count = 0;
+  void operator()(Index row, Index var, double v) {
+    if (values == nullptr) {
+      i_row[count] = row;
+      j_col[count] = var;
+    } else {
+      values[count] = v;
+    }
+    ++count;
+  }
+};
+
 // Restricted LP:  min Σ m_c + M Σ (a⁺ + a⁻)
 //   s.t. Σ_c a_c m_c + a⁺ − a⁻ = B (scaled rows), Σ_{c at j} m_c ≤ c (points with columns),
 //        Σ_{c in rev k} m_c ≤ C (revolutions with columns), m, a± ≥ 0.
 // The artificial variables a± keep every restricted problem feasible; their cost M is far above any dual
 // price of the scaled rows, so they vanish whenever the grid problem is feasible.
-class RestrictedLp final : public Ipopt::TNLP {
+class RestrictedLp final : public SolvedTnlp {
  public:
   static constexpr double kArtificialCost = 1e4;
 
@@ -41,9 +72,6 @@ class RestrictedLp final : public Ipopt::TNLP {
       }
     }
   }
-
-  Eigen::VectorXd x_final;
-  Eigen::VectorXd lambda_final;
 
   int point_cap_row(int point) const {
     const auto it = point_row_.find(point);
@@ -121,16 +149,7 @@ class RestrictedLp final : public Ipopt::TNLP {
 
   bool eval_jac_g(Index, const Number*, bool, Index, Index nele, Index* i_row, Index* j_col,
                   Number* values) override {
-    Index e = 0;
-    auto put = [&](Index row, Index var, double v) {
-      if (values == nullptr) {
-        i_row[e] = row;
-        j_col[e] = var;
-      } else {
-        values[e] = v;
-      }
-      ++e;
-    };
+    SparseFill put{i_row, j_col, values};
     for (Index i = 0; i < column_count(); ++i) {
       const Column& col = cols_[std::size_t(i)];
       for (int r = 0; r < p_.rows; ++r) put(r, i, col.a[r]);
@@ -143,19 +162,12 @@ class RestrictedLp final : public Ipopt::TNLP {
       put(r, column_count() + 2 * r + 1, -1.0);
     }
     for (int r = 0; r < p_.alt_rows(); ++r) put(alt_row(r), alt_artificial(r), -1.0);
-    return e == nele;
+    return put.count == nele;
   }
 
   bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index nele, Index*, Index*,
               Number*) override {
     return nele == 0;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
-                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    x_final = Eigen::Map<const Eigen::VectorXd>(x, n);
-    lambda_final = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   }
 
  private:
@@ -173,7 +185,7 @@ class RestrictedLp final : public Ipopt::TNLP {
 // The smoothed cone (δ = 1e-4 m/s) keeps the constraint gradient non-zero at x_q = 0, where the plain
 // s² ≥ ‖x‖² is degenerate; it under-estimates |Δv| by less than δ per burn, and the final purification uses
 // the exact norm.
-class ConicNlp final : public Ipopt::TNLP {
+class ConicNlp final : public SolvedTnlp {
  public:
   static constexpr double kDelta = 1e-4;  // m/s
 
@@ -190,9 +202,6 @@ class ConicNlp final : public Ipopt::TNLP {
       }
     }
   }
-
-  Eigen::VectorXd x_final;
-  Eigen::VectorXd lambda_final;
 
   int rev_cap_row(int rev) const {
     const auto it = rev_row_.find(rev);
@@ -277,16 +286,7 @@ class ConicNlp final : public Ipopt::TNLP {
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* i_row, Index* j_col,
                   Number* values) override {
-    Index e = 0;
-    auto put = [&](Index row, Index var, double v) {
-      if (values == nullptr) {
-        i_row[e] = row;
-        j_col[e] = var;
-      } else {
-        values[e] = v;
-      }
-      ++e;
-    };
+    SparseFill put{i_row, j_col, values};
     for (std::size_t q = 0; q < points_.size(); ++q) {
       const int j = points_[q];
       const Index base = Index(q) * (1 + p_.comps);
@@ -301,7 +301,7 @@ class ConicNlp final : public Ipopt::TNLP {
         for (int c = 0; c < p_.comps; ++c) put(alt_row(ar), base + 1 + c, alt_[q](ar, c));
       }
     }
-    return e == nele;
+    return put.count == nele;
   }
 
   bool eval_h(Index, const Number* x, bool, Number, Index, const Number* lambda, bool, Index nele, Index* i_row,
@@ -327,13 +327,6 @@ class ConicNlp final : public Ipopt::TNLP {
       }
     }
     return e == nele;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
-                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    x_final = Eigen::Map<const Eigen::VectorXd>(x, n);
-    lambda_final = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   }
 
  private:

@@ -22,30 +22,14 @@ import sys
 import tempfile
 import time
 
+from planner_replies import children_of, reply
+
 
 def case_file(tmp, name, case):
     path = os.path.join(tmp, name)
     with open(path, "w") as f:
         json.dump(case, f)
     return path
-
-
-def reply(p_out):
-    lines = [l for l in p_out.strip().splitlines() if l.startswith("{")]
-    return json.loads(lines[-1]) if lines else {}
-
-
-def children_of(pid):
-    out = []
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                with open(f"/proc/{d}/stat") as f:
-                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
-                        out.append(int(d))
-            except (OSError, ValueError, IndexError):
-                pass
-    return out
 
 
 def running(pids):

@@ -21,23 +21,7 @@ import sys
 import tempfile
 import time
 
-
-def reply(text):
-    lines = [l for l in (text or "").strip().splitlines() if l.startswith("{")]
-    return json.loads(lines[-1]) if lines else {}
-
-
-def children_of(pid):
-    out = []
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                with open(f"/proc/{d}/stat") as f:
-                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
-                        out.append(int(d))
-            except (OSError, ValueError, IndexError):
-                pass
-    return out
+from planner_replies import children_of, reply
 
 
 class Planner:

@@ -305,7 +305,11 @@ def main():
            "strategy carries a negative burn, which the correction has to grow.",
            "- The optimum's points were chosen for impulses. Once its neighbouring grid points merge into one burn, "
            "the remaining points leave little freedom and holding them costs much more than re-optimising the "
-           "points for finite burns would (case 2), or cannot make the corrections at all (case 3).",
+           "points for finite burns would (case 2), or cannot make the corrections at all (case 3: from the optimum's "
+           "impulses the Gauss-Newton on the finite equations does not converge). The optimum's F is unique, its "
+           "strategy is not: case 1's tangential optimum equals the Δa bound at any all-positive set of burns, "
+           "and case 3's differs between solvers at the same F (164.216 m/s); the finite-burn and open-loop "
+           "figures of an optimum depend on which vertex the solver returns.",
            "- The seed's \"about half an orbital period\": a burn's duration is inversely proportional to the thrust "
            "(τ ≈ m Δv / F), so on two of the four engines the first burns below last twice as long, 0.3–0.55 of a "
            "period.", "",
